@@ -14,5 +14,6 @@ void registerCommands(CLI::App& app) {
   addColorCommand(app);
   addIorCommand(app);
   addRenderCommand(app);
+  addInfoCommand(app);
 }
 }  // namespace spectral::cli

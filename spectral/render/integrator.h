@@ -16,10 +16,30 @@ struct RayCounters {
   std::uint64_t camera = 0;     // rays from the camera
   std::uint64_t shadow = 0;     // shadow rays traced
   std::uint64_t secondary = 0;  // reflected / refracted rays
+  // Work the local models skip or do (scene_analysis.h says when):
+  std::uint64_t shadowSkipped = 0;      // light samples that got no shadow ray: they cannot reach
+                                        // the point (spot cone, behind, cut-off)
+  std::uint64_t fogBlends = 0;          // fog blends evaluated
+  std::uint64_t shadingPoints = 0;      // surface points shaded
+  std::uint64_t shadedWavelengths = 0;  // Σ over shaded points of the wavelengths evaluated there
+  // The global models (recursive_tracer.h says when each happens):
+  std::uint64_t refracted = 0;     // transmitted rays (part of `secondary`)
+  std::uint64_t heroSplits = 0;    // refractions at a dispersive interface that ended the secondary
+                                   // wavelengths of their branch (SampledWavelengths::terminateSecondary)
+  std::uint64_t cutByWeight = 0;   // branches not traced: path weight at or below render.threshold
+  std::uint64_t cutByDepth = 0;    // branches not traced: render.max_depth reached
   RayCounters& operator+=(const RayCounters& o) {
     camera += o.camera;
     shadow += o.shadow;
     secondary += o.secondary;
+    shadowSkipped += o.shadowSkipped;
+    fogBlends += o.fogBlends;
+    shadingPoints += o.shadingPoints;
+    shadedWavelengths += o.shadedWavelengths;
+    refracted += o.refracted;
+    heroSplits += o.heroSplits;
+    cutByWeight += o.cutByWeight;
+    cutByDepth += o.cutByDepth;
     return *this;
   }
 };

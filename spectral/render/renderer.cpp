@@ -9,15 +9,19 @@
 #include <pmmintrin.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <numeric>
+#include <vector>
 #include <stdexcept>
 
 #include "camera.h"
+#include "pixel_filter.h"
 #include "embree_scene.h"
-#include "local_integrator.h"
+#include "integrator_factory.h"
 #include "sampler.h"
 
 namespace spectral {
@@ -91,6 +95,7 @@ RenderOptions RenderOptions::fromScene(const RenderSettings& s) {
   o.spp = s.spp;
   o.seed = s.seed;
   o.sampling = s.sampling;
+  o.filter = s.filter;
   return o;
 }
 
@@ -106,10 +111,22 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
   if (opt_.spectralBins < 0)
     throw std::invalid_argument(fmt::format("render: spectral bins must be >= 0, got {}", opt_.spectralBins));
   camera_ = std::make_unique<PinholeCamera>(scene.camera);
+  filter_ = std::make_unique<PixelFilter>(opt_.filter);
   geometry_ = std::make_unique<EmbreeScene>(scene);
-  // Constructing the integrator checks the materials now, before any pixel is rendered.
-  LocalIntegrator<4> check(scene_, *geometry_);
+  // Constructing the integrator checks the scene now, before any pixel is rendered.
+  switch (opt_.wavelengths) {
+    case 4: integrator4_ = makeIntegrator<4>(scene_, *geometry_, opt_.skip); break;
+    case 8: integrator8_ = makeIntegrator<8>(scene_, *geometry_, opt_.skip); break;
+    case 16: integrator16_ = makeIntegrator<16>(scene_, *geometry_, opt_.skip); break;
+  }
 }
+
+template <>
+const Integrator<4>& Renderer::integrator<4>() const { return *integrator4_; }
+template <>
+const Integrator<8>& Renderer::integrator<8>() const { return *integrator8_; }
+template <>
+const Integrator<16>& Renderer::integrator<16>() const { return *integrator16_; }
 
 Renderer::~Renderer() = default;
 
@@ -122,34 +139,106 @@ Film Renderer::makeFilm() const {
   return Film(fo);
 }
 
+namespace {
+
+// The pixel's strata: spp = nx·ny, nx the largest divisor of spp not above √spp.
+struct PixelStrata {
+  int nx = 1, ny = 1;
+  std::uint64_t step = 1;  // sample s takes stratum (s·step + rotation) mod spp
+  explicit PixelStrata(int spp) {
+    for (int d = 1; static_cast<long long>(d) * d <= spp; ++d)
+      if (spp % d == 0) nx = d;
+    ny = spp / nx;
+    // A step coprime with spp near spp/φ, so that consecutive samples (whose hero wavelengths are
+    // neighbours in the wavelength strata) land in strata far apart.
+    for (std::uint64_t c = static_cast<std::uint64_t>(0.618034 * spp); c > 1; --c)
+      if (std::gcd(c, static_cast<std::uint64_t>(spp)) == 1) {
+        step = c;
+        break;
+      }
+  }
+};
+
+// The even grid: sample s of S carries the N wavelengths at (s + ½)/(S·N) + i/N of the range
+// (all N·S of a pixel form one midpoint grid). Which of them is the hero (index 0), the one the
+// global models follow alone behind a dispersive interface, is a rotation of the lanes that
+// leaves the set unchanged: the hero of sample s lies in block k(s) of the N blocks [k/N, (k+1)/N).
+// The samples s ≡ c (mod N) sit in the block k with c_k = c, at offsets (c + ½)/(S·N) + m/S in it:
+// evenly spaced, shifted from the block's midpoints by δ_k = (c_k + ½ − N/2)/(S·N). The order
+// c = (N/2 − 1, N/2, N/2 − 2, N/2 + 1, ...) gives neighbouring blocks opposite shifts, which
+// cancel to first order (the shifted rules' errors are δ_k·Σ f'), so the heroes of a pixel form a
+// quadrature of the range nearly as good as a midpoint rule of S points. k(s) inverts c.
+int evenHeroBlock(int s, int n) {
+  if (n < 2) return 0;
+  const int c = s % n, half = n / 2;
+  return c < half ? 2 * (half - 1 - c) : 2 * (c - half) + 1;
+}
+
+// Adds a sample at film position (fx, fy) to every pixel the filter reaches.
+template <int N>
+void splat(Film& film, const PixelFilter& f, float fx, float fy, const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) {
+  const float r = f.radius();
+  const int xa = std::max(0, static_cast<int>(std::ceil(fx - 0.5f - r)));
+  const int xb = std::min(film.width() - 1, static_cast<int>(std::floor(fx - 0.5f + r)));
+  const int ya = std::max(0, static_cast<int>(std::ceil(fy - 0.5f - r)));
+  const int yb = std::min(film.height() - 1, static_cast<int>(std::floor(fy - 0.5f + r)));
+  if (xa > xb || ya > yb) return;
+  const auto prep = film.prepare(L, w);
+  float gx[64];
+  const int nx = std::min(xb - xa + 1, 64);
+  for (int i = 0; i < nx; ++i) gx[i] = f.eval1D(static_cast<float>(xa + i) + 0.5f - fx);
+  for (int y = ya; y <= yb; ++y) {
+    const float gy = f.eval1D(static_cast<float>(y) + 0.5f - fy);
+    if (gy == 0.0f) continue;
+    for (int i = 0; i < nx; ++i)
+      if (gx[i] != 0.0f) film.addPrepared(xa + i, y, prep, gx[i] * gy);
+  }
+}
+
+}  // namespace
+
 template <int N>
 RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film, int x0, int y0, int x1,
                                     int y1) const {
   RayCounters counters;
   const float invSpp = 1.0f / static_cast<float>(opt_.spp);
+  const PixelStrata strata(opt_.spp);
+  const bool single = filter_->singlePixel();
+  const auto spp = static_cast<std::uint64_t>(opt_.spp);
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x)
+    for (int x = x0; x < x1; ++x) {
+      // Which stratum the first sample takes: a pure hash of the pixel, as everything else.
+      const std::uint64_t rotation =
+          Sampler::mix(opt_.seed ^ 0xA5A5A5A5u ^ (static_cast<std::uint64_t>(x) << 32 | static_cast<std::uint32_t>(y))) % spp;
       for (int s = 0; s < opt_.spp; ++s) {
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
                         static_cast<std::uint32_t>(s));
         float ox = 0.5f, oy = 0.5f;
         sampler.setDimension(kSamplerDimPixel);
         if (opt_.pixelSampling == PixelSampling::Jitter) {
+          const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
           const auto j = sampler.get2D();
-          ox = j[0];
-          oy = j[1];
+          ox = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
+          oy = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
         sampler.setDimension(kSamplerDimWavelength);
         const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
         // Stratified over the pixel's samples; u < 1 always (xi < 1).
         const float u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
-        const SampledWavelengths<N> w = SampledWavelengths<N>::make(opt_.sampling, u);
+        const SampledWavelengths<N> w =
+            opt_.sampling == WavelengthSampling::Even
+                ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
+                : SampledWavelengths<N>::make(opt_.sampling, u);
         const Ray ray = camera_->generateRay(static_cast<float>(x) + ox, static_cast<float>(y) + oy);
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         const SampledSpectrum<N> L = integrator.Li(ray, w, sampler, counters);
-        film.addSample(x, y, L, w);
+        if (single)
+          film.addSample(x, y, L, w);
+        else
+          splat(film, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, L, w);
       }
+    }
   return counters;
 }
 
@@ -162,19 +251,29 @@ RayCounters Renderer::renderRegion(Film& film, int x0, int y0, int x1, int y1) c
   y1 = std::min(y1, film.height());
   FtzDazScope ftz;
   switch (opt_.wavelengths) {
-    case 4: return renderRegionN<4>(LocalIntegrator<4>(scene_, *geometry_), film, x0, y0, x1, y1);
-    case 8: return renderRegionN<8>(LocalIntegrator<8>(scene_, *geometry_), film, x0, y0, x1, y1);
-    case 16: return renderRegionN<16>(LocalIntegrator<16>(scene_, *geometry_), film, x0, y0, x1, y1);
+    case 4: return renderRegionN<4>(integrator<4>(), film, x0, y0, x1, y1);
+    case 8: return renderRegionN<8>(integrator<8>(), film, x0, y0, x1, y1);
+    case 16: return renderRegionN<16>(integrator<16>(), film, x0, y0, x1, y1);
   }
   throw std::invalid_argument(fmt::format("render: wavelengths must be 4, 8 or 16, got {}", opt_.wavelengths));
 }
 
 template <int N>
 void Renderer::renderN(Film& film) {
-  const LocalIntegrator<N> integrator(scene_, *geometry_);
-  const int ts = opt_.tileSize;
+  const Integrator<N>& integ = integrator<N>();
+  // A filter that reaches beyond the pixel makes tiles write into their neighbours' pixels. The
+  // tiles are then rendered in four passes by the parity of their column and row: tiles of one
+  // pass are at least one tile apart, and a tile is at least 2·⌈r⌉ + 1 pixels wide, so no two
+  // of them write the same pixel; each pixel receives its sums in a fixed order (pass by pass,
+  // sample by sample), and the image is the same whatever the number of threads.
+  const bool single = filter_->singlePixel();
+  const int reach = single ? 0 : static_cast<int>(std::ceil(filter_->radius()));
+  const int ts = std::max(opt_.tileSize, 2 * reach + 1);
   const int tilesX = (film.width() + ts - 1) / ts, tilesY = (film.height() + ts - 1) / ts;
   const int tiles = tilesX * tilesY;
+  std::vector<std::vector<int>> passes(single ? 1 : 4);
+  for (int t = 0; t < tiles; ++t)
+    passes[single ? 0 : static_cast<size_t>((t % tilesX) % 2 + 2 * ((t / tilesX) % 2))].push_back(t);
   ProgressBar progress(opt_.progress && isatty(STDERR_FILENO), tiles);
   std::mutex countMutex;
   RayCounters total;
@@ -182,18 +281,20 @@ void Renderer::renderN(Film& film) {
   tbb::task_arena arena(opt_.threads > 0 ? opt_.threads : tbb::task_arena::automatic);
   stats_.threads = arena.max_concurrency();
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
-      FtzDazScope ftz;  // each render thread, for as long as it renders
-      RayCounters local;
-      for (int t = r.begin(); t != r.end(); ++t) {
-        const int x0 = (t % tilesX) * ts, y0 = (t / tilesX) * ts;
-        local += renderRegionN<N>(integrator, film, x0, y0, std::min(x0 + ts, film.width()),
-                                  std::min(y0 + ts, film.height()));
-        progress.tick();
-      }
-      std::lock_guard<std::mutex> lock(countMutex);
-      total += local;
-    });
+    for (const std::vector<int>& pass : passes)
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, pass.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+        FtzDazScope ftz;  // each render thread, for as long as it renders
+        RayCounters local;
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int t = pass[i];
+          const int x0 = (t % tilesX) * ts, y0 = (t / tilesX) * ts;
+          local += renderRegionN<N>(integ, film, x0, y0, std::min(x0 + ts, film.width()),
+                                    std::min(y0 + ts, film.height()));
+          progress.tick();
+        }
+        std::lock_guard<std::mutex> lock(countMutex);
+        total += local;
+      });
   });
   progress.finish();
   stats_.rays = total;

@@ -11,11 +11,13 @@
 #include "../io/film.h"
 #include "../scene/scene.h"
 #include "integrator.h"
+#include "skip_options.h"
 
 namespace spectral {
 
 class EmbreeScene;
 class PinholeCamera;
+class PixelFilter;
 
 enum class PixelSampling {
   Jitter,  // uniform over the pixel's square (box filter)
@@ -35,8 +37,14 @@ struct RenderOptions {
   bool progress = true; // a progress bar on stderr, shown only when stderr is a terminal
   int spectralBins = 0; // film radiance bins (for the spectral EXR), 0: none
   Observer observer = Observer::CIE1931_2deg;
+  SkipOptions skip;     // work skipped where the scene does not need it (scene_analysis.h)
+  // Reconstruction filter (pixel_filter.h), from the scene's render.filter; box ½ by default.
+  // Jittered samples are stratified over the pixel: spp = n_x·n_y strata, n_x the largest
+  // divisor of spp not above √spp (16 → 4 × 4, 8 → 2 × 4, a prime p → 1 × p), one jittered
+  // sample per stratum.
+  PixelFilterSpec filter;
 
-  // The scene file's "render" block (wavelengths, spp, seed, sampling); the rest default.
+  // The scene file's "render" block (wavelengths, spp, seed, sampling, filter); the rest default.
   static RenderOptions fromScene(const RenderSettings& s);
 };
 
@@ -72,12 +80,19 @@ class Renderer {
   template <int N>
   void renderN(Film& film);
   template <int N>
+  const Integrator<N>& integrator() const;
+  template <int N>
   RayCounters renderRegionN(const Integrator<N>& integrator, Film& film, int x0, int y0, int x1, int y1) const;
 
   const Scene& scene_;
   RenderOptions opt_;
   std::unique_ptr<EmbreeScene> geometry_;
   std::unique_ptr<PinholeCamera> camera_;
+  std::unique_ptr<PixelFilter> filter_;
+  // The integrator for options().wavelengths (integrator_factory.h), built once.
+  std::unique_ptr<Integrator<4>> integrator4_;
+  std::unique_ptr<Integrator<8>> integrator8_;
+  std::unique_ptr<Integrator<16>> integrator16_;
   RenderStats stats_;
 };
 

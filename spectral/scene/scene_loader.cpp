@@ -10,8 +10,10 @@
 
 #include "../color/rgb_colorspace.h"
 #include "json_locator.h"
+#include "global_keys.h"
 #include "json_reader.h"
 #include "obj_mesh.h"
+#include "scene_parts.h"
 #include "spectrum_json.h"
 #include "suggest.h"
 #include "transform.h"
@@ -41,9 +43,7 @@ SceneError::SceneError(std::string file, int line, int column, std::string jsonP
 
 namespace {
 
-const std::vector<std::string> kLightTypes{"ambient", "point", "directional", "spot"};
 const std::vector<std::string> kShapeTypes{"sphere", "plane", "quad", "mesh"};
-const std::vector<std::string> kModels{"lambert", "phong", "blinn-phong", "blinn", "opengl"};
 
 // Builds a Scene from the parsed document; every error is a JsonPathError.
 class Builder {
@@ -56,7 +56,7 @@ class Builder {
   Scene build(const std::string& path) {
     Scene s;
     s.path = path;
-    const ObjectReader r(root_, "", "a scene", {"description", "camera", "spectra", "materials", "lights", "objects", "render", "compare"});
+    const ObjectReader r(root_, "", "a scene", {"description", "camera", "spectra", "materials", "lights", "objects", "render", "fog", "compare"});
     if (const auto* d = r.find("description")) s.description = readString(*d, r.path("description"));
     // The compare tool's block (agreement limits); read by compare/lib/scene_compare.cpp.
     if (const auto* c = r.find("compare")) {
@@ -76,6 +76,7 @@ class Builder {
       for (size_t i = 0; i < o->size(); ++i) s.shapes.push_back(shape((*o)[i], jsonPointerAppend(op, i), i, s));
     }
     if (const auto* rs = r.find("render")) s.render = render(*rs, r.path("render"));
+    if (const auto* f = r.find("fog")) s.fog = parseFog(*f, r.path("fog"), parts_);
     s.spectra = spectra_.allNamed();
     return s;
   }
@@ -110,16 +111,7 @@ class Builder {
   }
 
   Material material(const Json& j, const std::string& p, std::string name) {
-    const ObjectReader r(j, p, "a material", {"model", "ka", "kd", "ks", "m", "emission"});
-    Material m;
-    m.name = std::move(name);
-    if (const auto* v = r.find("model")) m.model = static_cast<LocalModel>(readChoice(*v, r.path("model"), kModels));
-    if (const auto* v = r.find("ka")) m.ka = spectra_.parse(*v, r.path("ka"), RgbSpectrumKind::Reflectance);
-    if (const auto* v = r.find("kd")) m.kd = spectra_.parse(*v, r.path("kd"), RgbSpectrumKind::Reflectance);
-    if (const auto* v = r.find("ks")) m.ks = spectra_.parse(*v, r.path("ks"), RgbSpectrumKind::Reflectance);
-    if (const auto* v = r.find("m")) m.m = readPositive(*v, r.path("m"));
-    if (const auto* v = r.find("emission")) m.emission = spectra_.parse(*v, r.path("emission"), RgbSpectrumKind::Illuminant);
-    return m;
+    return parseMaterial(j, p, std::move(name), parts_);
   }
 
   void materials(const Json& j, const std::string& p, Scene& s) {
@@ -152,52 +144,7 @@ class Builder {
                           describeJson(j)));
   }
 
-  std::array<float, 3> attenuation(const Json& j, const std::string& p) {
-    if (!j.is_array() || j.size() != 3)
-      failAt(p, fmt::format("expected [c0, c1, c2] of f(r) = 1/(c0·r² + c1·r + c2), found {}", describeJson(j)));
-    std::array<float, 3> a{};
-    for (size_t i = 0; i < 3; ++i) a[i] = readNonNegative(j[i], jsonPointerAppend(p, i));
-    if (a[0] == 0.0f && a[1] == 0.0f && a[2] == 0.0f)
-      failAt(p, "attenuation [0, 0, 0] divides by zero; expected at least one positive coefficient ([0, 0, 1] is none)");
-    return a;
-  }
-
-  Light light(const Json& j, const std::string& p, size_t index) {
-    if (!j.is_object()) failAt(p, fmt::format("expected a light (an object with a \"type\"), found {}", describeJson(j)));
-    if (!j.contains("type")) {
-      // Let a misspelt "type" key get its suggestion rather than a bare "missing".
-      (void)ObjectReader(j, p, "a light", {"type", "name", "Ea", "I", "position", "direction", "attenuation", "exponent", "angle"});
-      failAt(p, fmt::format("missing key 'type' in a light; expected one of: {}", fmt::join(kLightTypes, ", ")));
-    }
-    Light l;
-    l.type = static_cast<LightType>(readChoice(j["type"], jsonPointerAppend(p, "type"), kLightTypes));
-    l.name = fmt::format("lights[{}]", index);
-    std::vector<std::string> keys{"type", "name"};
-    switch (l.type) {
-      case LightType::Ambient: keys.insert(keys.end(), {"Ea"}); break;
-      case LightType::Point: keys.insert(keys.end(), {"position", "I", "attenuation"}); break;
-      case LightType::Directional: keys.insert(keys.end(), {"direction", "I"}); break;
-      case LightType::Spot: keys.insert(keys.end(), {"position", "direction", "I", "exponent", "angle", "attenuation"}); break;
-    }
-    const ObjectReader r(j, p, fmt::format("a {} light", kLightTypes[static_cast<size_t>(l.type)]), keys);
-    if (const auto* v = r.find("name")) l.name = readString(*v, r.path("name"));
-    if (l.type == LightType::Ambient) {
-      l.intensity = spectra_.parse(r.require("Ea"), r.path("Ea"), RgbSpectrumKind::Illuminant);
-      return l;
-    }
-    l.intensity = spectra_.parse(r.require("I"), r.path("I"), RgbSpectrumKind::Illuminant);
-    if (l.type == LightType::Point || l.type == LightType::Spot) l.position = readVec3(r.require("position"), r.path("position"));
-    if (l.type == LightType::Directional || l.type == LightType::Spot)
-      l.direction = readDirection(r.require("direction"), r.path("direction"));
-    if (const auto* v = r.find("attenuation")) l.attenuation = attenuation(*v, r.path("attenuation"));
-    if (l.type == LightType::Spot) {
-      if (const auto* v = r.find("exponent")) l.spotExponent = readNonNegative(*v, r.path("exponent"));
-      l.spotAngleDeg = readFloat(r.require("angle"), r.path("angle"));
-      if (!(l.spotAngleDeg > 0.0f && l.spotAngleDeg <= 180.0f))
-        failAt(r.path("angle"), fmt::format("expected the cone angle α in degrees, 0 < α ≤ 180, found {}", r.require("angle").dump()));
-    }
-    return l;
-  }
+  Light light(const Json& j, const std::string& p, size_t index) { return parseLight(j, p, index, parts_); }
 
   static void applyToMesh(Shape& sh, const Transform& t) {
     for (auto& v : sh.positions) v = t.point(v);
@@ -232,6 +179,17 @@ class Builder {
         failAt(np, fmt::format("expected one normal per position ({}), found {}", pos.size(), describeJson(*nr)));
       for (size_t i = 0; i < nr->size(); ++i) sh.normals.push_back(readDirection((*nr)[i], jsonPointerAppend(np, i)));
     }
+    if (const auto* uv = r.find("uvs")) {  // texture coordinates (issue 3)
+      const std::string up = r.path("uvs");
+      if (!uv->is_array() || uv->size() != pos.size())
+        failAt(up, fmt::format("expected one [u, v] per position ({}), found {}", pos.size(), describeJson(*uv)));
+      for (size_t i = 0; i < uv->size(); ++i) {
+        const std::string ip = jsonPointerAppend(up, i);
+        readArray((*uv)[i], ip, 2);
+        sh.uvs.emplace_back(readFloat((*uv)[i][0], jsonPointerAppend(ip, size_t{0})),
+                            readFloat((*uv)[i][1], jsonPointerAppend(ip, size_t{1})));
+      }
+    }
   }
 
   Shape shape(const Json& j, const std::string& p, size_t index, Scene& s) {
@@ -240,7 +198,7 @@ class Builder {
     if (!j.contains("type")) {
       std::vector<std::string> all = common;
       all.insert(all.end(), {"center", "radius", "point", "normal", "corner", "edge1", "edge2", "points", "positions",
-                             "triangles", "normals", "file"});
+                             "triangles", "normals", "uvs", "file"});
       (void)ObjectReader(j, p, "an object", all);
       failAt(p, fmt::format("missing key 'type' in an object; expected one of: {}", fmt::join(kShapeTypes, ", ")));
     }
@@ -253,7 +211,7 @@ class Builder {
       case ShapeType::Sphere: keys.insert(keys.end(), {"center", "radius"}); break;
       case ShapeType::Plane: keys.insert(keys.end(), {"point", "normal"}); break;
       case ShapeType::Quad: keys.insert(keys.end(), {"corner", "edge1", "edge2", "points"}); break;
-      case ShapeType::Mesh: keys.insert(keys.end(), {"positions", "triangles", "normals", "file"}); break;
+      case ShapeType::Mesh: keys.insert(keys.end(), {"positions", "triangles", "normals", "uvs", "file"}); break;
     }
     const ObjectReader r(j, p, fmt::format("a {}", kShapeTypes[static_cast<size_t>(sh.type)]), keys);
     if (const auto* v = r.find("name")) sh.name = readString(*v, r.path("name"));
@@ -325,7 +283,7 @@ class Builder {
       }
       case ShapeType::Mesh: {
         if (const auto* f = r.find("file")) {
-          for (const char* k : {"positions", "triangles", "normals"})
+          for (const char* k : {"positions", "triangles", "normals", "uvs"})
             if (r.has(k)) failAt(r.path(k), fmt::format("a mesh takes either \"file\" or inline data, not both ('{}')", k), true);
           const std::string rel = readString(*f, r.path("file"));
           const std::filesystem::path fp = std::filesystem::path(baseDir_) / rel;
@@ -351,8 +309,10 @@ class Builder {
   }
 
   RenderSettings render(const Json& j, const std::string& p) {
-    const ObjectReader r(j, p, "the render settings",
-                         {"wavelengths", "spp", "seed", "sampling", "max_depth", "color_space", "observer", "white", "adaptation"});
+    std::vector<std::string> keys{"wavelengths", "spp", "seed", "sampling", "max_depth", "color_space", "observer", "white",
+                                  "adaptation", "light_cutoff"};
+    keys.insert(keys.end(), globalRenderKeys().begin(), globalRenderKeys().end());  // global_keys.h
+    const ObjectReader r(j, p, "the render settings", keys);
     RenderSettings rs;
     if (const auto* v = r.find("wavelengths")) {
       const long long n = readInteger(*v, r.path("wavelengths"), 1, 1024);
@@ -381,12 +341,15 @@ class Builder {
       static const AdaptationMethod methods[] = {AdaptationMethod::Bradford, AdaptationMethod::CAT16, AdaptationMethod::None};
       rs.adaptation = methods[readChoice(*v, r.path("adaptation"), {"bradford", "cat16", "none"})];
     }
+    if (const auto* v = r.find("light_cutoff")) rs.lightCutoff = readNonNegative(*v, r.path("light_cutoff"));
+    parseGlobalRenderKeys(r, rs);  // algorithm, threshold, filter (render_global_keys.cpp)
     return rs;
   }
 
   const Json& root_;
   std::string baseDir_;
   SpectrumParser spectra_;
+  PartContext parts_{spectra_, baseDir_};
   std::map<std::string, int> materialIndex_;
   std::vector<std::string> materialNames_;
 };

@@ -231,12 +231,12 @@ TEST(Render, RejectsBadOptionsAndUnsupportedModels) {
   o.spp = 0;
   EXPECT_THROW(Renderer(s, o), std::invalid_argument);
   o.spp = 1;
-  Scene t = exampleScene();
-  t.materials[0].model = LocalModel::OpenGL;
-  try {
-    Renderer r(t, o);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("\"red\""), std::string::npos) << e.what();
+  // Since issue 3 every local model is evaluated: none is rejected any more.
+  for (LocalModel m : {LocalModel::Lambert, LocalModel::Phong, LocalModel::BlinnPhong, LocalModel::Blinn, LocalModel::OpenGL}) {
+    Scene t = exampleScene();
+    t.materials[0].model = m;
+    t.materials[0].ior = Ior::constant(1.5);
+    t.materials[0].hasIor = true;
+    EXPECT_NO_THROW(Renderer(t, o));
   }
 }

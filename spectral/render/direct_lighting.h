@@ -1,0 +1,141 @@
+// The sum over the lights at a surface point, with shadow rays, for every integrator of the
+// ray-traced path: what reaches P from each light comes from the one light interface
+// (spectral/models/light_sources.h), what the surface makes of it from a term the integrator
+// passes (the local models, or Whitted's or Hall's light terms). Integrators only choose where
+// to evaluate a model; this file chooses which light samples need a shadow ray.
+//
+// A light sample gets no shadow ray (counted in RayCounters::shadowSkipped) when it cannot
+// contribute: its factor is 0 (outside a spot's cone or a goniometric table's range, behind an
+// area light), it is behind the surface (N·L ≤ 0 for the shading or the geometric normal), a
+// whole area light lies below the surface's tangent plane, or f(r)·s·peak is below the scene's
+// render.light_cutoff (peak: the light's largest spectral value; an area light's cut-off is
+// shared among its samples). With SkipOptions::cullLights off, every sample gets its shadow ray
+// and everything that reaches P is added (the cut-off too is off): the same image, but for
+// what the cut-off drops.
+#pragma once
+#include <Imath/ImathVec.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "../core/sampled_spectrum.h"
+#include "../core/wavelengths.h"
+#include "../models/light_sources.h"
+#include "../models/shading_context.h"
+#include "../scene/scene.h"
+#include "embree_scene.h"
+#include "integrator.h"
+#include "ray.h"
+#include "sampler.h"
+#include "skip_options.h"
+
+namespace spectral {
+
+// The scene's lights prepared once per integrator.
+struct LightSet {
+  std::vector<int> ambient, direct;  // indices into Scene::lights
+  std::vector<float> peak;           // lightPeak() per scene light
+  std::vector<int> sampleCount;      // lightSampleCount() per scene light
+  float cutoff = 0.0f;               // render.light_cutoff
+
+  static LightSet make(const Scene& scene) {
+    LightSet s;
+    s.cutoff = scene.render.lightCutoff;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+      const Light& l = scene.lights[i];
+      (l.type == LightType::Ambient ? s.ambient : s.direct).push_back(static_cast<int>(i));
+      s.peak.push_back(lightPeak(l));
+      s.sampleCount.push_back(lightSampleCount(l));
+    }
+    return s;
+  }
+
+  // Σ E_a(λ) of the ambient lights.
+  template <int N>
+  SampledSpectrum<N> ambientLight(const Scene& scene, const SampledWavelengths<N>& w) const {
+    SampledSpectrum<N> Ea(0.0f);
+    for (int j : ambient) Ea += scene.lights[j].intensity.sample(w);
+    return Ea;
+  }
+};
+
+// The surface point as the light loop sees it.
+struct LightingPoint {
+  Imath::V3f P;   // on the surface
+  Imath::V3f Ng;  // unit geometric normal, turned to the side the light must arrive from
+  ShadingContext ctx;  // N (shading normal, same side) and A set
+};
+
+// Term: an object with
+//   SampledSpectrum<N> direct(const ShadingContext& withLight, const LightSpectra<N>&) const;
+//     the light's contribution before its factor, counted only when the shadow ray is clear;
+//   SampledSpectrum<N> unshadowed(const LightSpectra<N>&) const;  // before the factor, no shadow
+//   bool hasUnshadowed() const;
+//   bool wantsOpenGLColors() const;
+template <int N, class Term>
+SampledSpectrum<N> sumDirectLighting(const Scene& scene, const LightSet& lights, const EmbreeScene& geometry,
+                                     const LightingPoint& p, const SampledWavelengths<N>& w, Sampler& sampler,
+                                     RayCounters& counters, const SkipOptions& skip, const Term& term) {
+  SampledSpectrum<N> L(0.0f);
+  const float offset = EmbreeScene::rayOffset(p.P);
+  const bool unshadowed = term.hasUnshadowed();
+  for (int j : lights.direct) {
+    const Light& light = scene.lights[j];
+    const int n = lights.sampleCount[j];
+    const bool isArea = light.type == LightType::Area;
+    const std::uint32_t dim0 = sampler.dimension();
+    if (isArea) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
+    // A whole light below the tangent plane: nothing but OpenGL's unshadowed ambient could come.
+    if (skip.cullLights && !unshadowed && !lightCanReach(light, p.P, p.Ng)) {
+      counters.shadowSkipped += static_cast<std::uint64_t>(n);
+      continue;
+    }
+    const float cutoff = lights.cutoff / static_cast<float>(n);
+    bool haveSpectra = false;
+    LightSpectra<N> spectra;
+    Sampler jitter = sampler;
+    jitter.setDimension(dim0);
+    for (int k = 0; k < n; ++k) {
+      float u0 = 0.5f, u1 = 0.5f;
+      if (isArea) {
+        u0 = jitter.get1D();
+        u1 = jitter.get1D();
+      }
+      LightSample s;
+      if (!sampleLight(light, p.P, k, u0, u1, s)) {
+        ++counters.shadowSkipped;
+        continue;
+      }
+      if (unshadowed && s.factor > 0.0f) {
+        if (!haveSpectra) spectra = LightSpectra<N>::at(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+        L += term.unshadowed(spectra) * s.factor;
+      }
+      const ShadingContext lc = p.ctx.withLight(s.L);
+      const bool contributes = s.factor > 0.0f && lc.NdotL() > 0.0f && p.Ng.dot(s.L) > 0.0f;
+      if (skip.cullLights && (!contributes || s.factor * lights.peak[j] < cutoff)) {
+        ++counters.shadowSkipped;
+        continue;
+      }
+      Ray shadow;
+      shadow.origin = p.P + offset * p.Ng;
+      shadow.dir = s.L;
+      shadow.tmin = 0.0f;
+      // An area light has no geometry; the segment stops just short of it, so that an emitting
+      // shape placed exactly on the light does not shadow it.
+      shadow.tmax = std::isinf(s.distance) ? std::numeric_limits<float>::infinity()
+                                           : (isArea ? s.distance * (1.0f - 1e-4f) : s.distance) - 2.0f * offset;
+      if (!(shadow.tmax > 0.0f)) {  // the light sits on the surface
+        ++counters.shadowSkipped;
+        continue;
+      }
+      ++counters.shadow;
+      if (geometry.occluded(shadow) || !contributes) continue;
+      if (!haveSpectra) spectra = LightSpectra<N>::at(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+      L += term.direct(lc, spectra) * s.factor;
+    }
+  }
+  return L;
+}
+
+}  // namespace spectral

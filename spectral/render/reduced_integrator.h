@@ -1,0 +1,38 @@
+// The wavelength skip of scene_analysis.h: a spectrally separable scene is shaded at one
+// wavelength (by an Integrator<1> over the reduced scene, where every emitted spectrum is its
+// constant c), and the radiance L₁ is spread over the N sampled wavelengths as L₁·S(λ_i).
+#pragma once
+#include <memory>
+#include <utility>
+
+#include "../core/spectrum.h"
+#include "../scene/scene.h"
+#include "integrator.h"
+
+namespace spectral {
+
+template <int N>
+class ReducedIntegrator : public Integrator<N> {
+ public:
+  // `inner` must render `reduced` (which this object keeps alive).
+  ReducedIntegrator(std::unique_ptr<Scene> reduced, Spectrum shape, std::unique_ptr<Integrator<1>> inner)
+      : reduced_(std::move(reduced)), shape_(std::move(shape)), inner_(std::move(inner)) {}
+
+  SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
+                        RayCounters& counters) const override {
+    SampledWavelengths<1> w1;
+    w1.lambda[0] = w.lambda[0];
+    w1.pdf[0] = w.pdf[0];
+    const SampledSpectrum<1> L1 = inner_->Li(ray, w1, sampler, counters);
+    return shape_.sample(w) * L1[0];
+  }
+
+  const Scene& reducedScene() const { return *reduced_; }
+
+ private:
+  std::unique_ptr<Scene> reduced_;
+  Spectrum shape_;
+  std::unique_ptr<Integrator<1>> inner_;
+};
+
+}  // namespace spectral

@@ -1,0 +1,59 @@
+// What a scene uses (models, lights, effects) and therefore what the renderer skips, for
+// `spectral info` and for the renderer itself.
+//
+// The skips (each can be turned off with SkipOptions to measure it; RayCounters counts them):
+//  - shadow rays: a light sample gets none where it cannot reach the point (direct_lighting.h:
+//    outside a spot's cone, outside a goniometric table's range, behind the surface, behind a
+//    one-sided area light, a whole area light below the tangent plane, or f(r)·s·max I(λ) below
+//    render.light_cutoff);
+//  - fog: no fog blend without a fog block, or with k_min = k_max = 1 (k ≡ 1 changes nothing);
+//  - wavelengths: the scene is shaded at one wavelength instead of N when it is spectrally
+//    separable, and the result is scaled by the emission's shape S(λ) at each of the N
+//    wavelengths. The rule (exact, no approximation): every reflectance-like spectrum (k_a, k_d,
+//    k_s, checker colours, n and k of every IOR) is constant over 360–830 nm, no image texture
+//    is used, and every emitted spectrum (light I, E_a, M and OpenGL colours, material emission,
+//    fog colour) is zero or c·S(λ) for one common S. Then radiance is linear in the emission with
+//    λ-independent weights, so L(λ) = L₁·S(λ) with L₁ the radiance of the scene in which each
+//    emitted spectrum is replaced by its constant c. A spectrum counts as constant (or as c·S)
+//    when its values at every nanometre of 360–830 nm agree with that to 1e-6 of its peak.
+//    Scenes with smooth but non-constant reflectances keep all N wavelengths: no approximate
+//    reduction (e.g. by a bound on total variation) is made, as it would bias the colour.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../core/spectrum.h"
+#include "../scene/scene.h"
+
+namespace spectral {
+
+struct SceneAnalysis {
+  std::vector<std::string> models;  // "phong ×2", ...
+  std::vector<std::string> lights;  // "point ×1", ...
+  int directLights = 0;             // lights with a direction (shadow rays)
+  int areaSamples = 0;              // Σ samples per point over area lights
+  bool fog = false, fogActive = false;
+  int imageTextures = 0, checkers = 0;
+  bool separable = false;
+  std::string separableShape;  // S(λ) when separable
+  std::string notSeparable;    // why not, when not
+  std::vector<std::string> uses;   // lines: what the scene uses
+  std::vector<std::string> skips;  // lines: what the renderer therefore skips (or does not)
+};
+
+SceneAnalysis analyseScene(const Scene& scene);
+
+// The text `spectral info` prints.
+std::string formatAnalysis(const Scene& scene, const SceneAnalysis& a);
+
+// The spectral reduction of a separable scene (see above): S(λ), and the scene with every
+// emitted spectrum replaced by its constant c and every constant-valued spectrum by a constant.
+// nullopt (with the reason in *whyNot) when the scene is not separable.
+struct SpectralReduction {
+  Spectrum shape;
+  Scene scene;
+};
+std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::string* whyNot = nullptr);
+
+}  // namespace spectral

@@ -1,0 +1,177 @@
+// Each skip of scene_analysis.h shown on a render: the same image (within rounding, or within
+// the cut-off's stated bound), less work counted in RayCounters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "local_test_util.h"
+#include "spectral/render/renderer.h"
+#include "spectral/render/scene_analysis.h"
+
+using namespace spectral;
+using namespace spectral::test;
+
+namespace {
+
+struct Result {
+  Film film;
+  RayCounters rays;
+};
+
+Result render(const Scene& s, const SkipOptions& skip, int wavelengths = 8) {
+  RenderOptions o;
+  o.progress = false;
+  o.spp = 2;
+  o.wavelengths = wavelengths;
+  o.threads = 2;
+  o.skip = skip;
+  Renderer r(s, o);
+  Film f = r.render();
+  return {std::move(f), r.stats().rays};
+}
+
+// The largest difference of Y between two films, relative to the brighter image's peak Y.
+double maxRelativeDifference(const Film& a, const Film& b) {
+  double peak = 0.0, diff = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const auto pa = a.pixelXyz(x, y), pb = b.pixelXyz(x, y);
+      peak = std::max({peak, pa.y, pb.y});
+      diff = std::max({diff, std::fabs(pa.x - pb.x), std::fabs(pa.y - pb.y), std::fabs(pa.z - pb.z)});
+    }
+  return peak > 0.0 ? diff / peak : diff;
+}
+
+SkipOptions none() {
+  SkipOptions s;
+  s.cullLights = s.fog = s.reduceWavelengths = false;
+  return s;
+}
+
+// A spectral scene (not separable): a phong sphere on a plane, a narrow spot and a light below.
+Scene spotScene() {
+  Scene s = planeFromAbove(Spectrum::table({400, 700}, {0.8f, 0.3f}), 40, 30, 5.0f, 60.0f);
+  s.materials[0].model = LocalModel::Phong;
+  s.materials[0].ks = Spectrum::constant(0.3f);
+  s.materials[0].m = 30;
+  Shape ball;
+  ball.type = ShapeType::Sphere;
+  ball.center = {0.5f, 0.5f, 0.3f};
+  ball.radius = 0.5f;
+  ball.material = 0;
+  s.shapes.push_back(ball);
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.position = {0, 3, 0};
+  spot.direction = {0, -1, 0};
+  spot.spotAngleDeg = 15;
+  spot.spotExponent = 2;
+  spot.intensity = Spectrum::blackbody(3500).scaled(1e-3f);  // peak ≈ 2
+  Light below;  // under the plane: reaches nothing the camera sees on the plane
+  below.type = LightType::Point;
+  below.position = {0, -2, 0};
+  below.intensity = Spectrum::constant(1.0f);
+  s.lights = {spot, below};
+  return s;
+}
+
+}  // namespace
+
+TEST(Skip, LightsThatCannotReachGetNoShadowRay) {
+  const Scene s = spotScene();
+  SkipOptions on = none(), off = none();
+  on.cullLights = true;
+  const Result a = render(s, on), b = render(s, off);
+  EXPECT_EQ(maxRelativeDifference(a.film, b.film), 0.0);  // the skipped rays contributed nothing
+  EXPECT_LT(a.rays.shadow * 3, b.rays.shadow);            // most samples are outside the cone or below
+  EXPECT_GT(a.rays.shadowSkipped, 0u);
+  EXPECT_EQ(b.rays.shadowSkipped, 0u);
+  EXPECT_EQ(a.rays.shadow + a.rays.shadowSkipped, b.rays.shadow);
+}
+
+TEST(Skip, FaintLightsBelowTheCutOff) {
+  Scene s = spotScene();
+  s.lights[0].spotAngleDeg = 80;
+  Light far;
+  far.type = LightType::Point;
+  far.position = {30, 4, 0};
+  far.intensity = Spectrum::constant(1.0f);
+  far.attenuation = {1.0f, 0.0f, 0.0f};  // 1/r²: about 1e-3 on the plane
+  s.lights.push_back(far);
+  const Result exact = render(s, none());
+  s.render.lightCutoff = 2e-3f;
+  SkipOptions on = none();
+  on.cullLights = true;
+  const Result cut = render(s, on);
+  EXPECT_LT(cut.rays.shadow, exact.rays.shadow);
+  // The bound: each dropped light sample brings at most cutoff·(max k_d + max k_s) = 2e-3·1.1
+  // of radiance, and two lights can drop at a point (the far one, the spot's fringe). The film's
+  // Y of a radiance bounded by c stays below 3c for the hero-wavelength estimate (ȳ/(∫ȳ·pdf) of
+  // the visible density peaks at about 2.4, near 555 nm): 3 × 2 × 2e-3 × 1.1.
+  double maxDiff = 0.0;
+  for (int y = 0; y < exact.film.height(); ++y)
+    for (int x = 0; x < exact.film.width(); ++x)
+      maxDiff = std::max(maxDiff, std::fabs(exact.film.pixelXyz(x, y).y - cut.film.pixelXyz(x, y).y));
+  EXPECT_GT(maxDiff, 0.0);
+  EXPECT_LT(maxDiff, 3.0 * 2 * 2e-3 * 1.1);
+}
+
+TEST(Skip, FogThatChangesNothingCostsNothing) {
+  Scene s = spotScene();
+  Fog f;
+  f.color = Spectrum::constant(0.5f);
+  f.nearDistance = 1;
+  f.farDistance = 10;
+  f.kMin = f.kMax = 1.0f;  // k ≡ 1
+  s.fog = f;
+  SkipOptions on = none(), off = none();
+  on.fog = true;
+  const Result a = render(s, on), b = render(s, off);
+  EXPECT_EQ(maxRelativeDifference(a.film, b.film), 0.0);
+  EXPECT_EQ(a.rays.fogBlends, 0u);
+  EXPECT_EQ(b.rays.fogBlends, b.rays.camera);  // one blend per camera ray
+  EXPECT_FALSE(analyseScene(s).fogActive);
+  // Real fog is blended whatever the skip says, and changes the image.
+  s.fog->kMin = 0.0f;
+  const Result c = render(s, on);
+  EXPECT_EQ(c.rays.fogBlends, c.rays.camera);
+  EXPECT_GT(maxRelativeDifference(a.film, c.film), 0.05);
+}
+
+TEST(Skip, SeparableScenesAreShadedAtOneWavelength) {
+  // Grey materials, every light a multiple of one blackbody, fog of the same colour: separable.
+  Scene s = spotScene();
+  s.materials[0].kd = Spectrum::constant(0.6f);
+  s.lights[1].intensity = Spectrum::blackbody(3500).scaled(3e-4f);
+  Light amb;
+  amb.type = LightType::Ambient;
+  amb.intensity = Spectrum::blackbody(3500).scaled(1e-5f);
+  s.lights.push_back(amb);
+  Fog f;
+  f.color = Spectrum::blackbody(3500).scaled(2e-5f);
+  f.nearDistance = 3;
+  f.farDistance = 8;
+  s.fog = f;
+  const SceneAnalysis an = analyseScene(s);
+  ASSERT_TRUE(an.separable) << an.notSeparable;
+  for (int N : {4, 16}) {
+    SkipOptions on = none(), off = none();
+    on.reduceWavelengths = true;
+    const Result a = render(s, on, N), b = render(s, off, N);
+    // Float rounding of the products in another order: 1e-5 of the peak.
+    EXPECT_LT(maxRelativeDifference(a.film, b.film), 1e-5) << "N = " << N;
+    EXPECT_EQ(a.rays.shadingPoints, b.rays.shadingPoints);
+    EXPECT_EQ(a.rays.shadedWavelengths, a.rays.shadingPoints);      // 1 per point
+    EXPECT_EQ(b.rays.shadedWavelengths, b.rays.shadingPoints * N);  // N per point
+  }
+  // One spectral reflectance is enough to keep all N.
+  Scene t = s;
+  t.materials[0].ks = Spectrum::table({400, 700}, {0.1f, 0.5f});
+  const SceneAnalysis at = analyseScene(t);
+  EXPECT_FALSE(at.separable);
+  EXPECT_NE(at.notSeparable.find("k_s"), std::string::npos) << at.notSeparable;
+  SkipOptions on = none();
+  on.reduceWavelengths = true;
+  const Result c = render(t, on, 8);
+  EXPECT_EQ(c.rays.shadedWavelengths, c.rays.shadingPoints * 8);
+}
