@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -108,13 +109,16 @@ SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, c
 
   const bool tryRefraction = transmits || !this->skip_.transmission;
   if (!tryRefraction) return L;
-  const Refraction rf = this->refraction(s, b);
-  if (rf.split && transmits) ++counters.heroSplits;
-  if (rf.tir) return L;
-  const SampledSpectrum<N> k = transmits ? coef * rf.splitWeight : SampledSpectrum<N>(0.0f);
+  std::array<Refraction, N> rf;
+  const int nrf = this->refractions(s, b, rf);
+  if (transmits && nrf > 0 && rf[0].split) ++counters.heroSplits;
   const SampledSpectrum<N> Tf = fresnelTransmittance(Rf);
-  if (this->spawn(rf.ray, rf.child, k * Tf, !transmits, true, sampler, counters, ar))
-    L += hallTransmitted(k, Tf, this->filterTOf(ar.medium, b.wl), ar.distance, ar.L);
+  for (int k = 0; k < nrf; ++k) {
+    if (rf[k].tir) continue;  // R_f = 1 there: everything went into L_reflekt
+    const SampledSpectrum<N> w = transmits ? coef * rf[k].splitWeight : SampledSpectrum<N>(0.0f);
+    if (this->spawn(rf[k].ray, rf[k].child, w * Tf, !transmits, true, sampler, counters, ar))
+      L += hallTransmitted(w, Tf, this->filterTOf(ar.medium, b.wl), ar.distance, ar.L);
+  }
   return L;
 }
 

@@ -1,5 +1,6 @@
 #include "recursive_tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,7 +32,8 @@ RecursiveTracer<N>::RecursiveTracer(const Scene& scene, const EmbreeScene& geome
       skip_(skip),
       lights_(LightSet::make(scene)),
       maxDepth_(scene.render.maxDepth),
-      threshold_(scene.render.threshold) {
+      threshold_(scene.render.threshold),
+      dispersion_(scene.render.dispersion) {
   fogActive_ = scene.fog.has_value() && (!skip.fog || fogIsActive(*scene.fog));
 }
 
@@ -123,30 +125,49 @@ typename RecursiveTracer<N>::Interface RecursiveTracer<N>::interfaceAt(const Ray
 }
 
 template <int N>
-typename RecursiveTracer<N>::Refraction RecursiveTracer<N>::refraction(const Interface& s, const Branch& b) const {
-  Refraction r;
+int RecursiveTracer<N>::refractions(const Interface& s, const Branch& b, std::array<Refraction, N>& out) const {
   const SampledSpectrum<N> eta = s.nView / s.nFar;
-  const bool single = b.wl.secondaryTerminated();
+  // One refracted ray along wavelength `lane`'s direction, for child branch wavelength `childLane`.
+  auto one = [&](int lane, int childLane, Refraction& r) {
+    r.split = childLane >= 0 && b.lane < 0;
+    Imath::V3f T(0.0f);
+    if (!refractedDirection(s.A, s.Ns, s.Ng, eta[lane], T)) {
+      r.tir = true;
+      return;
+    }
+    r.tir = false;
+    r.ray.origin = s.P - s.offset * s.Ng;
+    r.ray.dir = T;
+    r.child = b;
+    r.child.depth = b.depth + 1;
+    r.child.media = s.farMedia;
+    r.child.lane = childLane;
+  };
+  if (b.lane >= 0 || N == 1) {  // one wavelength: it alone decides
+    one(std::max(b.lane, 0), b.lane, out[0]);
+    return 1;
+  }
   bool dispersive = false;
-  if (!single)
-    for (int i = 1; i < N; ++i) dispersive = dispersive || eta[i] != eta[0];
-  // Lane 0 decides: the hero after a split, and every wavelength alike when eta is the same.
-  r.split = !single && (dispersive || !skip_.dispersion);
-  SampledWavelengths<N> wl = b.wl;
-  if (r.split) {
+  for (int i = 1; i < N; ++i) dispersive = dispersive || eta[i] != eta[0];
+  if (!dispersive && skip_.dispersion) {  // every wavelength alike: one path for all
+    one(0, -1, out[0]);
+    return 1;
+  }
+  if (dispersion_ == DispersionMode::Hero) {
+    Refraction& r = out[0];
+    SampledWavelengths<N> wl = b.wl;
     wl.terminateSecondary();
     for (int i = 0; i < N; ++i) r.splitWeight[i] = wl.pdf[i] > 0.0f ? b.wl.pdf[i] / wl.pdf[i] : 0.0f;
+    one(0, 0, r);
+    r.child.wl = wl;
+    return 1;
   }
-  Imath::V3f T(0.0f);
-  if (!refractedDirection(s.A, s.Ns, s.Ng, eta[0], T)) return r;  // tir (for the hero after a split)
-  r.tir = false;
-  r.ray.origin = s.P - s.offset * s.Ng;
-  r.ray.dir = T;
-  r.child = b;
-  r.child.depth = b.depth + 1;
-  r.child.media = s.farMedia;
-  r.child.wl = wl;
-  return r;
+  for (int i = 0; i < N; ++i) {
+    out[i].splitWeight = SampledSpectrum<N>(0.0f);
+    out[i].splitWeight[i] = 1.0f;
+    one(i, i, out[i]);
+  }
+  return N;
 }
 
 template <int N>

@@ -10,18 +10,29 @@
 // Each segment inside a medium of absorption a(λ) is attenuated by e^(−a(λ)·l) (beer.h).
 //
 // Dispersion. A refraction bends each wavelength by its own n(λ). Where eta(λ) = n_view/n_far
-// differs between the branch's wavelengths, the branch keeps its hero wavelength (index 0) and
-// ends the others (SampledWavelengths::terminateSecondary: their pdf becomes 0, the hero's is
-// divided by N): the refracted ray follows the hero's direction and its radiance enters the
-// parent with the weight pdf/pdf' = N for the hero and 0 for the others. Only the refracted
-// branch is split: the reflected branch (whose direction does not depend on λ) and the direct
-// light at the same point keep every wavelength. A branch already split never splits again.
+// differs between the branch's wavelengths, the refracted branch cannot carry them together;
+// render.dispersion chooses how they part (only the refracted branch parts: the reflected
+// branch, whose direction does not depend on λ, and the direct light at the same point keep
+// every wavelength; a branch that carries one wavelength never parts again):
+//  - "split" (default): the branch splits into N branches, one per wavelength, each refracted
+//    with its own n(λ_i) and carrying that wavelength alone (weight 1 at λ_i, 0 elsewhere). No
+//    noise beyond the non-dispersive case; the cost is N times the rays of the tree below the
+//    interface (measured, BM_DispersionNoise: 2.5× the time of a constant-n glass at N = 8, the
+//    same noise).
+//  - "hero": the branch keeps its hero wavelength (index 0) and ends the others
+//    (SampledWavelengths::terminateSecondary: their pdf becomes 0, the hero's is divided by N);
+//    the refracted ray follows the hero's direction and its radiance enters the parent with the
+//    weight pdf/pdf' = N for the hero and 0 for the others. Unbiased (every hero is distributed as
+//    every wavelength is; in the even mode the renderer rotates the lanes so that the heroes of
+//    a pixel cover the range, renderer.cpp), and no extra rays. The price is noise: behind a
+//    dispersive interface each sample brings one wavelength instead of N stratified ones, and the
+//    spectral quadrature of N stratified wavelengths is far better than that of one. Measured
+//    (bench_global_models BM_DispersionNoise: Whitted, N = 8, 4 spp, pixels behind an N-BK7
+//    sphere, pixel centres): ~180 times the standard deviation behind a constant-n glass, i.e.
+//    ~3·10⁴ times the samples for the same noise. For previews of the expected image only.
+// The default is "split" because it is the cheaper of the two for a given noise by four orders
+// of magnitude, and because it makes the dispersion skip a saving of rays, not only of noise.
 // Interfaces whose eta is the same at every wavelength keep all N wavelengths on one path.
-// The estimate stays unbiased (each hero is distributed as every wavelength is, and the renderer
-// rotates the even grid so that the heroes of a pixel cover the range, renderer.cpp). Its
-// noise: behind a dispersive interface each sample carries one wavelength instead of N, so the
-// colour there converges like an N-times smaller sample count (colour noise, not grey noise):
-// about √N times the standard deviation of a non-dispersive glass at the same spp.
 //
 // Adaptive termination. Each branch has a weight β(λ): the product of the coefficients along the
 // path from the camera (k_s, k_t, R_f, T_f, the dispersion weight, and Beer's attenuation of the
@@ -38,11 +49,13 @@
 // ≤ render.max_depth (max_depth 0: no secondary rays).
 //
 // Skips (SkipOptions, counted in RayCounters): `transmission` off traces a (zero-weight)
-// refraction ray from every surface that does not transmit; `dispersion` off ends the secondary
+// refraction ray from every surface that does not transmit; `dispersion` off parts the
 // wavelengths at every refraction, dispersive or not. Both leave the expected image unchanged.
+// RayCounters::heroSplits counts the interfaces where a branch's wavelengths parted (either mode).
 #pragma once
 #include <Imath/ImathVec.h>
 
+#include <array>
 #include <vector>
 
 #include "../core/sampled_spectrum.h"
@@ -68,6 +81,7 @@ class RecursiveTracer : public Integrator<N> {
     MediumStack media;              // the media the ray travels in
     SampledWavelengths<N> wl;       // pdf 0 for the wavelengths a dispersive refraction ended
     SampledSpectrum<N> beta{1.0f};  // path weight from the camera (with the hero's factor N)
+    int lane = -1;                  // the one wavelength the branch carries (after dispersion), -1: all
   };
   // What arrives along a traced ray: radiance (Beer's attenuation of the segment applied), the
   // segment's length (∞ when the ray hits nothing) and the medium it ran through (-1: none).
@@ -122,17 +136,20 @@ class RecursiveTracer : public Integrator<N> {
   Interface interfaceAt(const Ray& ray, const Hit& hit, const Branch& b) const;
 
   // A refracted (transmitted) ray at the interface for branch b: its ray, the child branch (media
-  // beyond, wavelengths split at a dispersive interface) and the weight its radiance enters the
-  // parent with (N for the hero and 0 for the others after a split, else 1). tir: no
-  // transmitted ray (total internal reflection at the wavelength(s) that decide).
+  // beyond, and the wavelength it carries after dispersion) and the weight, per wavelength, its
+  // radiance enters the parent with (1; after a hero split N at the hero and 0 elsewhere; after
+  // a per-wavelength split 1 at its own wavelength and 0 elsewhere). tir: no transmitted ray for
+  // the wavelength(s) of the weight (total internal reflection).
   struct Refraction {
     bool tir = true;
-    bool split = false;
+    bool split = false;  // the branch's wavelengths parted here
     Ray ray;
     Branch child;
     SampledSpectrum<N> splitWeight{1.0f};
   };
-  Refraction refraction(const Interface& s, const Branch& b) const;
+  // The refracted rays at the interface: one (all wavelengths together, the branch's single
+  // wavelength, or the hero) or N (render.dispersion "split"). Returns how many were written.
+  int refractions(const Interface& s, const Branch& b, std::array<Refraction, N>& out) const;
 
   // The reflected ray along R (same media).
   Ray reflectedRay(const Interface& s) const;
@@ -177,6 +194,7 @@ class RecursiveTracer : public Integrator<N> {
   LightSet lights_;
   int maxDepth_ = 5;
   float threshold_ = 1e-3f;
+  DispersionMode dispersion_ = DispersionMode::Split;
   bool fogActive_ = false;
 };
 

@@ -1,5 +1,7 @@
 #include "whitted_integrator.h"
 
+#include <array>
+
 #include "../models/ambient.h"
 #include "../models/whitted.h"
 
@@ -49,19 +51,28 @@ SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit
     return this->transparency(s, ray, b, L, sampler, counters);
   }
 
-  // The refracted ray (or, with the transmission skip off, a zero-weight one from every surface).
+  // The refracted rays (or, with the transmission skip off, a zero-weight one from every surface).
   const bool tryRefraction = transmits || !this->skip_.transmission;
-  Refraction rf;
-  if (tryRefraction) rf = this->refraction(s, b);
-  if (rf.split && transmits) ++counters.heroSplits;
-  const SampledSpectrum<N> kt = transmits ? o.kt.sample(b.wl) * rf.splitWeight : SampledSpectrum<N>(0.0f);
-  const bool tir = transmits && rf.tir;
+  std::array<Refraction, N> rf;
+  const int nrf = tryRefraction ? this->refractions(s, b, rf) : 0;
+  if (transmits && nrf > 0 && rf[0].split) ++counters.heroSplits;
+  const SampledSpectrum<N> kt = transmits ? o.kt.sample(b.wl) : SampledSpectrum<N>(0.0f);
+  // The wavelengths (with their weights) whose transmitted ray is totally reflected: their k_t
+  // share goes along R.
+  SampledSpectrum<N> tir(0.0f);
+  if (transmits)
+    for (int k = 0; k < nrf; ++k)
+      if (rf[k].tir) tir += rf[k].splitWeight;
 
   SampledSpectrum<N> Lr(0.0f), Lt(0.0f);
-  const SampledSpectrum<N> reflWeight = tir ? c.ks + kt : c.ks;
-  if ((mirror || tir) && this->spawn(this->reflectedRay(s), same, reflWeight, false, false, sampler, counters, ar)) Lr = ar.L;
-  if (tryRefraction && !rf.tir && this->spawn(rf.ray, rf.child, kt, !transmits, true, sampler, counters, ar)) Lt = ar.L;
-  return L + whittedSpecular(c.ks, Lr, kt, tir ? Lr : Lt);
+  const SampledSpectrum<N> reflWeight = c.ks + kt * tir;
+  if ((mirror || !tir.isZero()) && this->spawn(this->reflectedRay(s), same, reflWeight, false, false, sampler, counters, ar))
+    Lr = ar.L;
+  Lt = tir * Lr;
+  for (int k = 0; k < nrf; ++k)
+    if (!rf[k].tir && this->spawn(rf[k].ray, rf[k].child, kt * rf[k].splitWeight, !transmits, true, sampler, counters, ar))
+      Lt += rf[k].splitWeight * ar.L;
+  return L + whittedSpecular(c.ks, Lr, kt, Lt);
 }
 
 template class WhittedIntegrator<1>;

@@ -1,5 +1,5 @@
 // The render block's keys of the global models and antialiasing (FORMAT.md, "render"):
-// algorithm, threshold, filter. Internal to the scene layer (brings in json_reader.h).
+// algorithm, threshold, filter, dispersion. Internal to the scene layer (brings in json_reader.h).
 #pragma once
 #include "json_reader.h"
 #include "scene.h"
@@ -8,7 +8,7 @@ namespace spectral {
 
 // The keys parseGlobalRenderKeys reads, for the render block's list of allowed keys.
 inline const std::vector<std::string>& globalRenderKeys() {
-  static const std::vector<std::string> k{"algorithm", "threshold", "filter"};
+  static const std::vector<std::string> k{"algorithm", "threshold", "filter", "dispersion"};
   return k;
 }
 

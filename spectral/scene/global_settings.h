@@ -17,6 +17,11 @@ inline const char* globalAlgorithmName(GlobalAlgorithm a) {
   return "?";
 }
 
+// How the global models follow the wavelengths where a refraction disperses them
+// (recursive_tracer.h): keep the hero wavelength and end the others, or trace every wavelength
+// on its own path.
+enum class DispersionMode { Hero, Split };
+
 // Pixel reconstruction filters (spectral/render/pixel_filter.h has the formulas).
 enum class PixelFilterType { Box, Gaussian, Mitchell };
 

@@ -59,6 +59,8 @@ void parseGlobalRenderKeys(const ObjectReader& r, RenderSettings& rs) {
                          rs.threshold));
   }
   if (const auto* v = r.find("filter")) rs.filter = filterSpec(*v, r.path("filter"));
+  if (const auto* v = r.find("dispersion"))
+    rs.dispersion = readChoice(*v, r.path("dispersion"), {"hero", "split"}) == 0 ? DispersionMode::Hero : DispersionMode::Split;
 }
 
 }  // namespace spectral

@@ -142,6 +142,7 @@ struct RenderSettings {
   GlobalAlgorithm algorithm = GlobalAlgorithm::Local;  // "local" | "whitted" | "hall"
   float threshold = kDefaultPathThreshold;              // adaptive termination of the ray tree
   PixelFilterSpec filter;                               // reconstruction filter (box 0.5 default)
+  DispersionMode dispersion = DispersionMode::Split;    // "split" | "hero" at dispersive refractions
 };
 
 // Fog / depth cueing (MODELS.md, "Basic models"): I = k·I_o + (1 − k)·I_N, k = k_max up to

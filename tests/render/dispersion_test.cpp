@@ -1,6 +1,7 @@
-// Dispersion: a glass sphere whose n varies with λ (N-BK7) parts the wavelengths — the refracted
-// branch keeps the hero wavelength with weight N and ends the others — while a glass of constant
-// n keeps all N wavelengths on one path. The sphere (k_t = 1, no reflection, Whitted) stands in
+// Dispersion: a glass sphere whose n varies with λ (N-BK7) parts the wavelengths — with
+// render.dispersion "hero" the refracted branch keeps the hero wavelength with weight N and ends
+// the others, with "split" every wavelength follows its own path — while a glass of constant n
+// keeps all N wavelengths on one path. The sphere (k_t = 1, no reflection, Whitted) stands in
 // front of an emitter of radiance E, so that everything the camera sees through it is E.
 #include <gtest/gtest.h>
 
@@ -17,9 +18,10 @@ namespace {
 
 constexpr float kE = 2.0f;
 
-Scene sphereScene(bool dispersive, int w = 24, int h = 18) {
+Scene sphereScene(bool dispersive, int w = 24, int h = 18, DispersionMode mode = DispersionMode::Hero) {
   Scene s = gt::baseScene(w, h);
   s.render.algorithm = GlobalAlgorithm::Whitted;
+  s.render.dispersion = mode;
   Material g = gt::glass(1.5168f);
   if (dispersive) g.ior = namedIor("N-BK7");
   const int gm = gt::addMaterial(s, g);
@@ -67,6 +69,35 @@ TEST(Dispersion, ADispersiveInterfaceKeepsTheHeroWithWeightN) {
     const auto L = gt::li<8>(integ, centre, w, &rc);
     EXPECT_EQ(rc.heroSplits, 0u);
     for (int i = 0; i < 8; ++i) EXPECT_NEAR(L[i], kE, 1e-5f) << i;
+  }
+}
+
+TEST(Dispersion, SplitTracesEveryWavelengthOnItsOwnPath) {
+  const Scene split = sphereScene(true, 24, 18, DispersionMode::Split), hero = sphereScene(true);
+  const EmbreeScene gs(split), gh(hero);
+  const WhittedIntegrator<8> is(split, gs), ih(hero, gh);
+  // Through the centre every wavelength goes straight through: E at each.
+  RayCounters rc;
+  const auto w = SampledWavelengths<8>::sampleVisible(0.37f);
+  const auto L = gt::li<8>(is, gt::ray({0, 0, -5}, {0, 0, 1}), w, &rc);
+  EXPECT_EQ(rc.heroSplits, 1u);
+  EXPECT_EQ(rc.refracted, 16u);  // in and out, for each of the 8 wavelengths
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(L[i], kE, 1e-5f) << i;
+  // Off the centre the wavelengths part. Wavelength i of the split equals the hero mode's
+  // estimate when that wavelength is the hero (the lanes rotated so that λ_i comes first), / N.
+  // An emitter that varies with λ, close behind the sphere, makes the paths' differences count.
+  Scene splitV = split, heroV = hero;
+  splitV.materials[1].emission = heroV.materials[1].emission = Spectrum::table({360, 830}, {0.5f, 3.0f});
+  splitV.shapes[1].corner = heroV.shapes[1].corner = {-50, -50, 1.5f};  // close: directions matter
+  const EmbreeScene gsv(splitV), ghv(heroV);
+  const WhittedIntegrator<8> isv(splitV, gsv), ihv(heroV, ghv);
+  const Ray off = gt::ray({0, 0, -5}, {0.15f, 0.05f, 5});
+  const float u = 0.37f;
+  const auto Ls = gt::li<8>(isv, off, SampledWavelengths<8>::sampleUniform(u));
+  for (int i = 0; i < 8; ++i) {
+    const auto wi = SampledWavelengths<8>::sampleUniform(std::fmod(u + i / 8.0f, 1.0f));
+    const auto Lh = gt::li<8>(ihv, off, wi);
+    EXPECT_NEAR(Ls[i], Lh[0] / 8.0f, 1e-4f * Ls[i]) << i;  // float rounding of the rotated λ
   }
 }
 
@@ -134,4 +165,22 @@ TEST(Dispersion, TurningTheSkipOffSplitsEveryRefractionWithTheSameExpectedImage)
   const double mean = sum / n, var = sum2 / n - mean * mean, se = std::sqrt(var / n);
   EXPECT_GT(var, 0.0);  // the split really changes the noise
   EXPECT_LT(std::fabs(mean), 4.0 * se) << "mean Y " << meanA << ", difference " << mean << " ± " << se;
+}
+
+TEST(Dispersion, SplitModeSkipSavesRaysWithTheSameImage) {
+  // Split mode, constant glass: with the skip one path carries all 8 wavelengths through each
+  // interface; without it every refraction splits into 8 single-wavelength paths along the same
+  // direction. The same radiance at every wavelength (up to float rounding, 1e-5 relative), 8
+  // times the refracted rays behind the first interface.
+  const Scene s = sphereScene(false, 32, 24, DispersionMode::Split);
+  RenderOptions on = options(WavelengthSampling::Visible, 2), off = on;
+  off.skip.dispersion = false;
+  Renderer ra(s, on), rb(s, off);
+  const Film fa = ra.render(), fb = rb.render();
+  EXPECT_EQ(ra.stats().rays.heroSplits, 0u);
+  EXPECT_GT(rb.stats().rays.heroSplits, 0u);
+  EXPECT_GT(rb.stats().rays.refracted, 4 * ra.stats().rays.refracted);
+  for (int y = 0; y < fa.height(); ++y)
+    for (int x = 0; x < fa.width(); ++x)
+      EXPECT_NEAR(fb.pixelXyz(x, y).y, fa.pixelXyz(x, y).y, 1e-5 * fa.pixelXyz(x, y).y + 1e-9) << x << "," << y;
 }

@@ -71,7 +71,8 @@ Scene stress(GlobalAlgorithm algo) {
 TEST(GlobalStress, NoNaNOrInfAndNoNegativePixels) {
   for (auto algo : {GlobalAlgorithm::Local, GlobalAlgorithm::Whitted, GlobalAlgorithm::Hall}) {
     for (const PixelFilterSpec& f : {PixelFilterSpec::box(), PixelFilterSpec::gaussian(), PixelFilterSpec::mitchell()}) {
-      const Scene s = stress(algo);
+      Scene s = stress(algo);
+      if (f.type == PixelFilterType::Gaussian) s.render.dispersion = DispersionMode::Hero;  // both modes
       RenderOptions o;
       o.wavelengths = 8;
       o.spp = 4;

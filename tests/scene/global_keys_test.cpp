@@ -22,7 +22,7 @@ TEST(GlobalKeys, TransmissionKeysFillTheOptics) {
   const Scene s = parseScene(withMaterial(R"({"ks": 1, "ior": "N-BK7", "kt": {"samples": [[400, 0.9], [700, 0.5]]},
       "p": 30, "absorption": 0.25, "filter_r": 0.9, "filter_t": {"samples": [[400, 0.8], [700, 0.6]]},
       "hall_transmission_coefficient": "kt"})",
-                                             R"({"algorithm": "hall", "threshold": 0.01, "max_depth": 9,
+                                             R"({"algorithm": "hall", "threshold": 0.01, "max_depth": 9, "dispersion": "hero",
                                                  "filter": {"type": "mitchell", "radius": 1.5, "b": 0.2, "c": 0.4}})"),
                              "t.json");
   const Material& m = s.materials[0];
@@ -39,6 +39,7 @@ TEST(GlobalKeys, TransmissionKeysFillTheOptics) {
   EXPECT_EQ(s.render.algorithm, GlobalAlgorithm::Hall);
   EXPECT_EQ(s.render.threshold, 0.01f);
   EXPECT_EQ(s.render.maxDepth, 9);
+  EXPECT_EQ(s.render.dispersion, DispersionMode::Hero);
   EXPECT_EQ(s.render.filter.type, PixelFilterType::Mitchell);
   EXPECT_EQ(s.render.filter.radius, 1.5f);
   EXPECT_EQ(s.render.filter.b, 0.2f);
@@ -65,6 +66,7 @@ TEST(GlobalKeys, DefaultsAndShortForms) {
   EXPECT_EQ(d.render.threshold, kDefaultPathThreshold);
   EXPECT_EQ(d.render.filter.type, PixelFilterType::Box);
   EXPECT_EQ(d.render.filter.radius, 0.5f);
+  EXPECT_EQ(d.render.dispersion, DispersionMode::Split);
 }
 
 TEST(GlobalKeys, BadValuesNameTheKey) {
@@ -82,6 +84,7 @@ TEST(GlobalKeys, BadValuesNameTheKey) {
       {withMaterial(R"({"p": 0})"), "/materials/g/p", "positive"},
       {withMaterial("{}", R"({"algorithm": "whited"})"), "/render/algorithm", "whitted"},
       {withMaterial("{}", R"({"threshold": 1})"), "/render/threshold", "threshold"},
+      {withMaterial("{}", R"({"dispersion": "spilt"})"), "/render/dispersion", "split"},
       {withMaterial("{}", R"({"filter": "lanczos"})"), "/render/filter", "mitchell"},
       {withMaterial("{}", R"({"filter": {"type": "box", "sigma": 1}})"), "/render/filter/sigma", "sigma"},
       {withMaterial("{}", R"({"filter": {"type": "gaussian", "radius": 100}})"), "/render/filter/radius", "radius"},
