@@ -104,8 +104,11 @@ void describeGlobalModels(const Scene& scene, std::vector<std::string>& uses, st
   if (dispersive.empty())
     skips.push_back("dispersion: none, all wavelengths stay on one path through every interface");
   else
-    skips.push_back("dispersion: refractions at the dispersive interfaces keep the hero wavelength and end the others; "
-                    "every other interface keeps all wavelengths on one path");
+    skips.push_back(fmt::format("dispersion: refractions at the dispersive interfaces {}; every other interface keeps all "
+                                "wavelengths on one path",
+                                r.dispersion == DispersionMode::Split
+                                    ? "split into one path per wavelength (render.dispersion \"split\")"
+                                    : "keep the hero wavelength and end the others (render.dispersion \"hero\")"));
   if (absorbing.empty()) skips.push_back("media: no absorption anywhere, no Beer–Lambert factor");
 }
 
