@@ -1,7 +1,8 @@
 // Throughput of the global models and the cost of their skips, on one fixed scene: a glass sphere
 // (N-BK7, dispersive, or a constant n = 1.5168), a mirror-like Phong sphere, a diffuse floor, a
 // point light and ambient light, 160 × 120 pixels, 1 sample per pixel at the pixel centres, on
-// one thread (Renderer::renderRegion), thread CPU time.
+// one thread (Renderer::renderRegion), thread CPU time. render.dispersion is "split" (the
+// default) unless a benchmark says otherwise.
 //
 //   build/bin/bench_global_models
 //
@@ -33,7 +34,7 @@ using namespace spectral;
 
 namespace {
 
-Scene benchScene(GlobalAlgorithm algo, bool dispersive, bool withGlass = true, DispersionMode mode = DispersionMode::Hero) {
+Scene benchScene(GlobalAlgorithm algo, bool dispersive, bool withGlass = true, DispersionMode mode = DispersionMode::Split) {
   Scene s;
   s.path = "bench-global";
   s.camera.position = {0, 1.2f, -5};
@@ -206,9 +207,9 @@ void BM_SkipTransmissionOff(benchmark::State& state) {
 }
 BENCHMARK(BM_SkipTransmissionOff)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// Dispersion: the N-BK7 glass against the constant glass (time: Sellmeier per wavelength and
-// the split bookkeeping; the same rays), and the dispersion skip off on the constant glass
-// (every refraction ends the secondary wavelengths).
+// Dispersion: the N-BK7 glass against the constant glass (split: N paths behind the glass;
+// Sellmeier per wavelength), and the dispersion skip off on the constant glass (every refraction
+// splits into N paths although they all go the same way).
 void BM_DispersiveGlass(benchmark::State& state) {
   const GlobalAlgorithm algo = kAlgos[state.range(0)];
   state.SetLabel(globalAlgorithmName(algo));

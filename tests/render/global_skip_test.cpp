@@ -120,3 +120,30 @@ TEST(GlobalSkips, DepthZeroTracesNoSecondaryRays) {
   EXPECT_EQ(r.stats().rays.secondary, 0u);
   EXPECT_GT(r.stats().rays.cutByDepth, 0u);
 }
+
+TEST(GlobalSkips, FogBlendsTheCameraRayOfTheGlobalModels) {
+  // Fog (MODELS.md): I = k·I_o + (1 − k)·I_N by the distance to the first hit. Whitted with fog
+  // against Whitted without it, blended here by the formula.
+  Scene plain = mirrors(GlobalAlgorithm::Whitted, true), foggy = plain;
+  Fog f;
+  f.color = Spectrum::table({360, 830}, {0.2f, 0.6f});
+  f.nearDistance = 3.0f;
+  f.farDistance = 9.0f;
+  f.kMin = 0.1f;
+  f.kMax = 0.9f;
+  foggy.fog = f;
+  const EmbreeScene gp(plain), gf(foggy);
+  const WhittedIntegrator<8> ip(plain, gp), iff(foggy, gf);
+  const auto w = SampledWavelengths<8>::even(0.5f);
+  RayCounters rc;
+  for (const Imath::V3f& target : {Imath::V3f(-0.8f, 0, 0), Imath::V3f(0.8f, 0.1f, 0.3f), Imath::V3f(0, -3, 2)}) {
+    const Ray r = gt::ray({0, 0, -5}, target - Imath::V3f(0, 0, -5));
+    Hit h;
+    ASSERT_TRUE(gp.intersect(r, h));
+    const float l = h.t;
+    const float k = l <= 3.0f ? 0.9f : l >= 9.0f ? 0.1f : 0.1f + 0.8f * (9.0f - l) / 6.0f;
+    const auto Lp = gt::li<8>(ip, r, w), Lf = gt::li<8>(iff, r, w, &rc);
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(Lf[i], k * Lp[i] + (1 - k) * f.color(w.lambda[i]), 1e-5f * (1 + Lp[i]));
+  }
+  EXPECT_EQ(rc.fogBlends, 3u);
+}

@@ -148,3 +148,44 @@ TEST(Transparency, ScreenDoorShowsEitherSurfaceWithDensityKt) {
     }
   EXPECT_EQ(behind, 64 * 64 * 24 / 64);
 }
+
+TEST(Transparency, LocalTransmissionHighlightIsKtCosPOfTV) {
+  // The local algorithm on a transmitting pane (k_t(λ), p = 8, n = 1.5, nothing else) lit from
+  // behind by a point light: L = k_t(λ)·cos^p(φ)·I·f(r), cos φ = T·V, T the refracted viewing
+  // direction (Snell, written out here in double), V the unit vector to the light.
+  Scene s = gt::baseScene();
+  s.render.algorithm = GlobalAlgorithm::Local;
+  Material q;
+  q.name = "pane";
+  q.model = LocalModel::Lambert;
+  q.ior = Ior::constant(1.5f);
+  q.hasIor = true;
+  q.optics.setKt(kKt);
+  q.optics.p = 8.0f;
+  gt::addMaterial(s, q);
+  gt::addQuad(s, {-10, -10, 0}, {0, 20, 0}, {20, 0, 0}, 0);
+  Light pt;
+  pt.type = LightType::Point;
+  pt.position = {0.4f, 0.3f, 3.0f};
+  pt.intensity = Spectrum::constant(5.0f);
+  pt.attenuation = {0.1f, 0.0f, 1.0f};
+  s.lights = {pt};
+  const EmbreeScene geo(s);
+  auto integ = makeGlobalIntegrator<8>(s, geo, {});
+  const auto w = SampledWavelengths<8>::even(0.5f);
+  for (float x : {0.0f, 0.2f, -0.3f}) {
+    const Imath::V3f dir = Imath::V3f(x, 0.1f, 5.0f).normalized();
+    const auto L = gt::li<8>(*integ, gt::ray({0, 0, -5}, dir), w);
+    // Hit on z = 0; A = −dir, N = (0, 0, −1) on the viewer's side.
+    const double t = 5.0 / dir.z, Px = dir.x * t, Py = dir.y * t;
+    const double eta = 1.0 / 1.5, cosI = dir.z;  // A·N = dir.z
+    const double cosT = std::sqrt(1 - eta * eta * (1 - cosI * cosI));
+    // T = −eta·A + (eta·cosI − cosT)·N with A = −dir, N = (0, 0, −1).
+    const double Tx = eta * dir.x, Ty = eta * dir.y, Tz = eta * dir.z - (eta * cosI - cosT);
+    const double Vx = 0.4 - Px, Vy = 0.3 - Py, Vz = 3.0, r = std::sqrt(Vx * Vx + Vy * Vy + Vz * Vz);
+    const double cosPhi = (Tx * Vx + Ty * Vy + Tz * Vz) / r;
+    const double f = 1.0 / (0.1 * r * r + 1.0);
+    for (int i = 0; i < 8; ++i)
+      EXPECT_NEAR(L[i], kKt(w.lambda[i]) * std::pow(cosPhi, 8.0) * 5.0 * f, 1e-5) << x << " λ " << w.lambda[i];
+  }
+}
