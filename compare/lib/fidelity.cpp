@@ -15,6 +15,9 @@ const char* fidelityName(Fidelity f) {
 }
 
 void FidelityTable::add(std::string feature, Fidelity level, std::string note) {
+  // The same statement twice (a material used by several objects) is listed once.
+  for (const FidelityItem& i : items)
+    if (i.feature == feature && i.level == level && i.note == note) return;
   items.push_back({std::move(feature), level, std::move(note)});
 }
 

@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 #include <sstream>
 
+#include "pov_lights.h"
+#include "pov_materials.h"
+#include "pov_sdl.h"
 #include "spectral/color/rgb_colorspace.h"
 #include "spectrum_rgb.h"
 
@@ -11,179 +14,55 @@ namespace spectral::compare {
 namespace {
 
 using spectral::Vec3;
-
-std::string vec(const Vec3& v) { return fmt::format("<{:.9g}, {:.9g}, {:.9g}>", v.x, v.y, v.z); }
-std::string rgb(const Imath::V3d& c) { return fmt::format("rgb <{:.9g}, {:.9g}, {:.9g}>", c.x, c.y, c.z); }
+using sdl::rgb;
+using sdl::vec;
 
 // Our camera: forward f = normalise(look_at − position), image right = normalise(up × f),
 // image up = f × right (POV-Ray's left-handed convention, so a scene means the same in both).
 // POV-Ray shoots the ray direction + x0·right + y0·up with x0, y0 in [−½, ½] through pixel
 // centres; giving it these vectors explicitly reproduces our pinhole camera exactly.
 std::string cameraBlock(const spectral::Camera& c, FidelityTable& fid) {
-  const Vec3 f = (c.lookAt - c.position).normalized();
-  const Vec3 r = c.up.cross(f).normalized();
-  const Vec3 u = f.cross(r);
+  // In double and printed with 12 digits: POV-Ray warns when the vectors are not perpendicular.
+  const Imath::V3d pos(c.position), up(c.up);
+  const Imath::V3d f = (Imath::V3d(c.lookAt) - pos).normalized();
+  const Imath::V3d r = up.cross(f).normalized();
+  const Imath::V3d u = f.cross(r);
   const double h = 2.0 * std::tan(c.fovDeg * M_PI / 360.0);
   const double aspect = static_cast<double>(c.width) / c.height;
   fid.add("camera (pinhole, vertical fov)", Fidelity::Exact,
           "explicit direction/right/up vectors; pixel centres at (x+½)/W−½ as in our camera");
-  return fmt::format(
-      "camera {{\n  perspective\n  location {}\n  direction {}\n  right {}\n  up {}\n}}\n", vec(c.position),
-      vec(f), vec(r * static_cast<float>(h * aspect)), vec(u * static_cast<float>(h)));
+  auto v = [](const Imath::V3d& a) { return fmt::format("<{:.12g}, {:.12g}, {:.12g}>", a.x, a.y, a.z); };
+  return fmt::format("camera {{\n  perspective\n  location {}\n  direction {}\n  right {}\n  up {}\n}}\n", v(pos), v(f),
+                     v(r * (h * aspect)), v(u * h));
 }
 
-// f(r) = 1/(c0·r² + c1·r + c2) against POV-Ray's fade: 2/(1 + (r/D)^p) (or none).
-struct Fade {
-  double colourScale = 1.0;
-  std::string sdl;  // fade_distance / fade_power, or empty
-  Fidelity level = Fidelity::Exact;
-  std::string note;
-};
-
-Fade mapAttenuation(const std::array<float, 3>& a) {
-  const double c0 = a[0], c1 = a[1], c2 = a[2];
-  Fade f;
-  if (c0 == 0 && c1 == 0) {
-    f.colourScale = 1.0 / c2;
-    f.note = c2 == 1 ? "no attenuation" : "constant 1/c2 folded into the colour";
-    return f;
-  }
-  if (c1 == 0) {
-    // 1/(c0·r² + c2) = (1/(2·c2)) · 2/(1 + (r/D)²) with D² = c2/c0. With c2 = 0 POV-Ray has
-    // no pure inverse square (fade_distance 0 disables fading), so D is made tiny: the
-    // relative error is (D/r)², below 1e-12 for D = 1e-6 and r > 1e-0.
-    const double d2 = c2 > 0 ? c2 / c0 : 1e-12;
-    f.colourScale = 1.0 / (2.0 * (c2 > 0 ? c2 : c0 * d2));
-    f.sdl = fmt::format("  fade_distance {:.9g}\n  fade_power 2\n", std::sqrt(d2));
-    f.note = c2 > 0 ? "fade_power 2, fade_distance √(c2/c0): the same function"
-                    : "fade_power 2 with fade_distance 1e-6: 1/r² to a relative 1e-12 for r > 1";
-    return f;
-  }
-  if (c0 == 0 && c2 == 0) {
-    const double d = 1e-6;
-    f.colourScale = 1.0 / (2.0 * c1 * d);
-    f.sdl = fmt::format("  fade_distance {:.9g}\n  fade_power 1\n", d);
-    f.note = "fade_power 1 with fade_distance 1e-6: 1/r to a relative 1e-6 for r > 1";
-    return f;
-  }
-  // c0·r² + c1·r + c2 with a linear term: POV-Ray's fade has no such form. Match the value
-  // and the slope of the falloff at r = 1 with fade_power 2 as a best effort.
-  f.level = Fidelity::Approximate;
-  const double s = c0 + c1 + c2;
-  const double d2 = std::max(1e-12, c2 + 0.5 * c1) / std::max(1e-12, c0 + 0.5 * c1);
-  f.colourScale = (1.0 + 1.0 / d2) / (2.0 * s);
-  f.sdl = fmt::format("  fade_distance {:.9g}\n  fade_power 2\n", std::sqrt(d2));
-  f.note = "no POV-Ray form for 1/(c0·r² + c1·r + c2) with c1 ≠ 0; fade_power 2 fitted at r = 1";
-  return f;
+// Our fog is linear between the near and far distances (k_max → k_min); POV-Ray's is
+// exponential, k = t + (1 − t)·e^(−l/D) with the fog colour's transmit t. t = k_min keeps the
+// far end; D puts the weight halfway between k_max and k_min at the middle distance.
+std::string fogBlock(const spectral::Fog& f, const spectral::RgbColorSpace& cs, FidelityTable& fid) {
+  const double t = f.kMin;
+  const double mid = 0.5 * (f.nearDistance + f.farDistance);
+  const double kMid = 0.5 * (f.kMin + f.kMax);
+  const double e = (kMid - t) / std::max(1e-9, 1.0 - t);  // e^(−mid/D)
+  const double d = e > 0.0 && e < 1.0 ? -mid / std::log(e) : 1e9;
+  fid.add("fog", Fidelity::Approximate,
+          fmt::format("POV-Ray's fog is exponential: k = {:.3g} + {:.3g}·e^(−l/{:.4g}) against our linear k from {:.3g} at "
+                      "{:.4g} to {:.3g} at {:.4g} (equal at the middle distance)",
+                      t, 1.0 - t, d, f.kMax, f.nearDistance, f.kMin, f.farDistance));
+  return fmt::format("fog {{\n  fog_type 1\n  distance {:.7g}\n  color {}\n}}\n", d, sdl::rgbt(emissionRgb(f.color, cs), t));
 }
 
-std::string lightBlock(const spectral::Light& l, size_t index, const spectral::RgbColorSpace& cs,
-                       FidelityTable& fid) {
-  const std::string name = fmt::format("lights[{}]", index);
-  Imath::V3d colour = emissionRgb(l.intensity, cs);
-  const bool flat = isFlat(l.intensity);
-  fid.add(name + " spectrum", flat ? Fidelity::Exact : Fidelity::Approximate,
-          flat ? "flat spectrum: its RGB is exact"
-               : "reduced to RGB; products with surface spectra are not RGB products");
-  std::ostringstream o;
-  switch (l.type) {
-    case spectral::LightType::Ambient: return "";
-    case spectral::LightType::Directional: {
-      // A parallel light placed far up-stream; POV-Ray's parallel lights have no falloff.
-      const Vec3 d = l.direction.normalized();
-      const Vec3 from = -d * 1.0e5f;
-      fid.add(name + " directional", Fidelity::Exact, "parallel light, point_at along the direction");
-      o << fmt::format("light_source {{\n  {}\n  color {}\n  parallel\n  point_at {}\n}}\n", vec(from), rgb(colour),
-                       vec(Vec3(0, 0, 0)));
-      return o.str();
-    }
-    case spectral::LightType::Point:
-    case spectral::LightType::Spot: {
-      const Fade fade = mapAttenuation(l.attenuation);
-      fid.add(name + fmt::format(" attenuation [{}, {}, {}]", l.attenuation[0], l.attenuation[1], l.attenuation[2]),
-              fade.level, fade.note);
-      colour *= fade.colourScale;
-      o << fmt::format("light_source {{\n  {}\n  color {}\n", vec(l.position), rgb(colour));
-      if (l.type == spectral::LightType::Spot) {
-        // POV-Ray: pow(cos δ, tightness) · cubic_spline(cos falloff, cos radius, cos δ); with
-        // radius = falloff = α the spline is a step at α: the lecture's cos^c_s(δ) for δ < α.
-        o << fmt::format("  spotlight\n  point_at {}\n  radius {:.9g}\n  falloff {:.9g}\n  tightness {:.9g}\n",
-                         vec(l.position + l.direction.normalized()), l.spotAngleDeg, l.spotAngleDeg, l.spotExponent);
-        fid.add(name + " spot", Fidelity::Exact, "radius = falloff = α, tightness = c_s");
-      }
-      o << fade.sdl << "}\n";
-      return o.str();
-    }
-  }
-  return "";
-}
-
-std::string materialBlock(const spectral::Material& m, const spectral::Scene& scene, const spectral::RgbColorSpace& cs,
-                          FidelityTable& fid) {
-  (void)scene;
-  const std::string name = "material '" + m.name + "'";
-  const Imath::V3d kd = reflectanceRgb(m.kd, cs);
-  const Imath::V3d ka = reflectanceRgb(m.ka, cs);
-  // POV-Ray multiplies ambient by the pigment, so the pigment carries k_d and the finish's
-  // ambient colour is k_a / k_d per channel (or the pigment carries k_a when k_d is zero).
-  Imath::V3d pigment = kd;
-  Imath::V3d ambient(0.0);
-  double diffuse = 1.0;
-  bool ambientExact = true;
-  if (kd.x <= 0 && kd.y <= 0 && kd.z <= 0) {
-    pigment = ka;
-    diffuse = 0.0;
-    ambient = Imath::V3d(1.0);
-  } else {
-    for (int i = 0; i < 3; ++i) {
-      if (pigment[i] > 0) {
-        ambient[i] = ka[i] / pigment[i];
-      } else if (ka[i] > 0) {
-        ambientExact = false;
-      }
-    }
-  }
-  const bool flat = isFlat(m.kd) && isFlat(m.ka) && isFlat(m.ks);
-  fid.add(name + " reflectances", flat ? Fidelity::Exact : Fidelity::Approximate,
-          flat ? "flat spectra" : "spectral reflectances reduced to RGB under the working white");
-  if (!ambientExact) fid.add(name + " ambient", Fidelity::Approximate, "k_a > 0 where k_d = 0 in a channel");
-  const double ks = reflectanceRgb(m.ks, cs).y;
-  std::string finish = fmt::format("ambient {} diffuse {:.9g} brilliance 1", rgb(ambient), diffuse);
-  switch (m.model) {
-    case spectral::LocalModel::Lambert: fid.add(name + " model", Fidelity::Exact, "Lambert: diffuse only"); break;
-    case spectral::LocalModel::Phong:
-      finish += fmt::format(" phong {:.9g} phong_size {:.9g}", ks, m.m);
-      fid.add(name + " model", Fidelity::Exact, "Phong (L·R)^m: phong k_s, phong_size m");
-      break;
-    case spectral::LocalModel::BlinnPhong:
-      finish += fmt::format(" specular {:.9g} roughness {:.9g}", ks, 1.0 / m.m);
-      fid.add(name + " model", Fidelity::Exact, "Blinn-Phong (N·H)^m: specular k_s, roughness 1/m");
-      break;
-    case spectral::LocalModel::Blinn:
-      finish += fmt::format(" specular {:.9g} roughness {:.9g}", ks, 1.0 / std::max(1.0f, m.m));
-      fid.add(name + " model", Fidelity::Approximate, "Torrance–Sparrow has no POV-Ray form; Blinn-Phong specular");
-      break;
-    case spectral::LocalModel::OpenGL:
-      finish += fmt::format(" specular {:.9g} roughness {:.9g}", ks, 1.0 / std::max(1.0f, m.m));
-      fid.add(name + " model", Fidelity::Approximate, "OpenGL fixed function: per-light ambient has no POV-Ray form");
-      break;
-  }
-  return fmt::format("texture {{\n    pigment {{ color {} }}\n    finish {{ {} }}\n  }}", rgb(pigment), finish);
-}
-
-std::string shapeBlock(const spectral::Shape& s, const std::string& texture) {
+std::string shapeGeometry(const spectral::Shape& s) {
   switch (s.type) {
-    case spectral::ShapeType::Sphere:
-      return fmt::format("sphere {{\n  {}, {:.9g}\n  {}\n}}\n", vec(s.center), s.radius, texture);
+    case spectral::ShapeType::Sphere: return fmt::format("sphere {{\n  {}, {:.7g}\n", vec(s.center), s.radius);
     case spectral::ShapeType::Plane: {
       const Vec3 n = s.normal.normalized();
-      return fmt::format("plane {{\n  {}, {:.9g}\n  {}\n}}\n", vec(n), n.dot(s.point), texture);
+      return fmt::format("plane {{\n  {}, {:.7g}\n", vec(n), n.dot(s.point));
     }
     case spectral::ShapeType::Quad: {
       const Vec3 p0 = s.corner, p1 = s.corner + s.edge1, p2 = s.corner + s.edge1 + s.edge2, p3 = s.corner + s.edge2;
-      return fmt::format(
-          "mesh2 {{\n  vertex_vectors {{ 4, {}, {}, {}, {} }}\n  face_indices {{ 2, <0, 1, 2>, <0, 2, 3> }}\n  {}\n}}\n",
-          vec(p0), vec(p1), vec(p2), vec(p3), texture);
+      return fmt::format("mesh2 {{\n  vertex_vectors {{ 4, {}, {}, {}, {} }}\n  face_indices {{ 2, <0, 1, 2>, <0, 2, 3> }}\n",
+                         vec(p0), vec(p1), vec(p2), vec(p3));
     }
     case spectral::ShapeType::Mesh: {
       std::string o = fmt::format("mesh2 {{\n  vertex_vectors {{ {}", s.positions.size());
@@ -196,7 +75,7 @@ std::string shapeBlock(const spectral::Shape& s, const std::string& texture) {
       }
       o += fmt::format("  face_indices {{ {}", s.triangles.size());
       for (const auto& t : s.triangles) o += fmt::format(",\n    <{}, {}, {}>", t[0], t[1], t[2]);
-      o += "\n  }\n  " + texture + "\n}\n";
+      o += "\n  }\n";
       return o;
     }
   }
@@ -218,15 +97,29 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
   Imath::V3d ambient(0.0);
   for (const auto& l : scene.lights)
     if (l.type == spectral::LightType::Ambient) ambient += emissionRgb(l.intensity, cs);
-  o << fmt::format("global_settings {{\n  assumed_gamma 1.0\n  ambient_light {}\n  max_trace_level {}\n}}\n",
-                   rgb(ambient), std::max(1, scene.render.maxDepth + 1));
+  // The ray tree: POV-Ray counts the camera ray as level 1; adc_bailout is our threshold.
+  o << fmt::format("global_settings {{\n  assumed_gamma 1.0\n  ambient_light {}\n  max_trace_level {}\n  adc_bailout {:.7g}\n}}\n",
+                   rgb(ambient), std::max(1, scene.render.maxDepth + 1),
+                   scene.render.algorithm == spectral::GlobalAlgorithm::Local ? 1.0 / 255.0 : scene.render.threshold);
   o << "background { rgb 0 }\n";
   o << cameraBlock(scene.camera, t.fidelity);
-  for (size_t i = 0; i < scene.lights.size(); ++i) o << lightBlock(scene.lights[i], i, cs, t.fidelity);
+  if (scene.render.algorithm != spectral::GlobalAlgorithm::Local)
+    t.fidelity.add(fmt::format("{} ray tree, depth {}", spectral::globalAlgorithmName(scene.render.algorithm),
+                               scene.render.maxDepth),
+                   Fidelity::Exact, "max_trace_level depth + 1, adc_bailout = our threshold");
+  if (scene.fog) o << fogBlock(*scene.fog, cs, t.fidelity);
+  for (const auto& l : scene.lights) o << povLight(l, cs, t.fidelity);
 
-  std::vector<std::string> textures;
-  for (const auto& m : scene.materials) textures.push_back(materialBlock(m, scene, cs, t.fidelity));
-  for (const auto& s : scene.shapes) o << shapeBlock(s, textures.at(static_cast<size_t>(s.material)));
+  for (const auto& s : scene.shapes) {
+    const spectral::Material& m = scene.materials.at(static_cast<size_t>(s.material));
+    const PovLook look = povLook(m, s, scene, cs, t.fidelity);
+    const std::string geometry = shapeGeometry(s);
+    o << "// " << s.name << "\n" << geometry << "  " << look.texture << "\n";
+    if (!look.interior.empty()) o << "  " << look.interior << "\n";
+    if (look.transparent) o << "  no_shadow\n";
+    o << "}\n";
+    if (look.transparent) o << "// " << s.name << ": opaque shadow twin\n" << geometry << "  " << povShadowTwinModifiers() << "}\n";
+  }
   t.sdl = o.str();
 
   const int spp = opt.spp > 0 ? opt.spp : scene.render.spp;
@@ -242,6 +135,8 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
     t.renderArgs.push_back("-A");
     t.fidelity.add("antialiasing off", Fidelity::Exact, "one ray through each pixel centre");
   }
+  if (scene.render.filter.type != spectral::PixelFilterType::Box || scene.render.filter.radius != 0.5f)
+    t.fidelity.add("pixel filter", Fidelity::Approximate, "POV-Ray averages its samples in the pixel (a box filter)");
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "block_mean.h"
 #include "pov_translate.h"
 #include "process.h"
 #include "spectral/io/color_pipeline.h"
@@ -20,7 +21,7 @@ Agreement agreementFromSceneJson(const std::string& compareJson, const std::stri
   if (compareJson.empty()) return a;
   const auto j = nlohmann::json::parse(compareJson);
   const std::vector<std::string> keys{"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e",
-                                      "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp"};
+                                      "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp", "block"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
       throw std::runtime_error(fmt::format("{}: at /compare/{}: unknown key (known: {})", scenePath, it.key(),
@@ -58,10 +59,17 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   const Scene scene = loadScene(scenePath.string());
   const std::string stem = scenePath.stem().string();
   const Agreement agreement = agreementFromSceneJson(scene.compareJson, scenePath.string());
-  int spp = opt.spp;
-  if (spp <= 0 && !scene.compareJson.empty()) {
+  int spp = opt.spp, block = 1;
+  if (!scene.compareJson.empty()) {
     const auto j = nlohmann::json::parse(scene.compareJson);
-    if (j.contains("spp")) spp = j["spp"].get<int>();
+    if (spp <= 0 && j.contains("spp")) spp = j["spp"].get<int>();
+    if (j.contains("block")) {
+      const double b = j["block"].get<double>();
+      if (!(b >= 1 && b <= 64 && b == static_cast<int>(b)))
+        throw std::runtime_error(fmt::format("{}: at /compare/block: expected an integer from 1 to 64, got {}",
+                                             scenePath.string(), b));
+      block = static_cast<int>(b);
+    }
   }
   fs::create_directories(opt.outDir);
   const fs::path work = opt.outDir / (stem + ".files");
@@ -124,6 +132,14 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   page.fidelity = pov.fidelity;
   page.indexHref = "index.html";
 
+  if (block > 1) {
+    // Both images as means of block × block pixels (the compare block's "block"): what is
+    // compared and shown.
+    ours = blockMean(ours, block);
+    reference = blockMean(reference, block);
+    page.test.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
+    page.reference.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
+  }
   CompareOptions cmp;
   cmp.colorSpace = scene.render.colorSpace;
   SceneCompareResult r;

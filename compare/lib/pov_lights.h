@@ -1,0 +1,26 @@
+// POV-Ray light_source blocks for the scene's lights, and how exactly each maps
+// (point, spot, parallel: exact; area lights as grids of Lambertian spotlights; goniometric
+// tables as a fitted spotlight).
+#pragma once
+#include <string>
+
+#include "fidelity.h"
+#include "spectral/color/rgb_colorspace.h"
+#include "spectral/scene/scene.h"
+
+namespace spectral::compare {
+
+// The light_source block of `light` (empty for an ambient light: POV-Ray's ambient_light
+// carries those), its fidelity rows named after the light.
+std::string povLight(const spectral::Light& light, const spectral::RgbColorSpace& cs, FidelityTable& fid);
+
+// The POV-Ray spotlight that best fits a goniometric table, averaged over C: I(γ) ≈ i0·cos^t(γ)
+// for γ < cone, 0 beyond; `maxRelError` is the largest deviation from the averaged table over
+// its vertical angles, relative to i0.
+struct GoniometricSpotFit {
+  double i0 = 0.0, tightness = 0.0, coneDeg = 90.0, maxRelError = 0.0;
+  bool rotationallySymmetric = true;
+};
+GoniometricSpotFit fitGoniometricSpot(const spectral::GoniometricTable& t);
+
+}  // namespace spectral::compare

@@ -1,0 +1,29 @@
+// A material as POV-Ray texture, finish and interior for one object, with the fidelity of each
+// part: reflectances and highlights by local model, the global models' reflection (Whitted:
+// k_s; Hall: k_s·R_f, `fresnel`), transmission (pigment transmit) and media (interior ior,
+// dispersion, Beer absorption as fade_power ≥ 1000), transparency modes, checker textures.
+#pragma once
+#include <string>
+
+#include "fidelity.h"
+#include "spectral/color/rgb_colorspace.h"
+#include "spectral/scene/scene.h"
+
+namespace spectral::compare {
+
+struct PovLook {
+  std::string texture;   // texture { … }
+  std::string interior;  // interior { … }, or empty
+  // The object lets light through in POV-Ray. Our shadow rays stop at every surface, POV-Ray's
+  // pass transparent ones; such an object gets `no_shadow` and an opaque twin that casts the
+  // shadow but is neither seen nor reflected (`no_image no_reflection`).
+  bool transparent = false;
+};
+
+PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
+                const spectral::RgbColorSpace& cs, FidelityTable& fid);
+
+// The texture of the opaque shadow twin (see PovLook::transparent).
+std::string povShadowTwinModifiers();
+
+}  // namespace spectral::compare
