@@ -7,7 +7,9 @@
 #include <memory>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/pov_translate.h"
 #include "compare/lib/scene_compare.h"
+#include "spectral/scene/scene_loader.h"
 
 namespace spectral::compare::cli {
 
@@ -38,7 +40,7 @@ int runOne(const RunArgs& a) {
   const SceneCompareResult r = compareScene(a.scene, opt);
   writeIndex(opt.outDir, fs::path(a.scene).stem().string(), {r.report.row});
   if (!opt.quiet) {
-    std::fputs(r.report.verdict.pass ? "" : "", stdout);
+    std::printf("fidelity of the POV-Ray translation (%s):\n%s\n", r.povFile.c_str(), r.fidelity.format().c_str());
     printRow(r.report.row, r.secondsOurs, r.secondsPov);
     std::printf("report: %s\n", (fs::path(opt.outDir) / "index.html").string().c_str());
   }
@@ -94,6 +96,42 @@ void addRunCommand(CLI::App& app) {
   cmd->callback([a] {
     try {
       gExitCode = runOne(*a);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "compare: error: %s\n", e.what());
+      gExitCode = 1;
+    }
+  });
+}
+
+// `compare translate SCENE [-o FILE]`: the POV-Ray scene and its fidelity table, nothing run.
+void addTranslateCommand(CLI::App& app) {
+  struct Args {
+    std::string scene, out, colorSpace;
+    int spp = 0;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("translate", "Write the POV-Ray 3.7 scene of SCENE and print its fidelity table");
+  cmd->add_option("scene", a->scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", a->out, "the .pov file to write (default: print it)");
+  cmd->add_option("--color-space", a->colorSpace, "working space of the RGB colours (default: the scene's)");
+  cmd->add_option("--spp", a->spp, "samples per pixel for the render options (0: the scene's)");
+  cmd->callback([a] {
+    try {
+      const Scene scene = loadScene(a->scene);
+      PovTranslateOptions po;
+      po.colorSpace = a->colorSpace;
+      po.spp = a->spp;
+      const PovTranslation t = translateToPov(scene, po);
+      std::string args;
+      for (const auto& s : t.renderArgs) args += " " + s;
+      if (a->out.empty()) {
+        std::fputs(t.sdl.c_str(), stdout);
+        std::fprintf(stderr, "// povray options:%s\n%s", args.c_str(), t.fidelity.format().c_str());
+      } else {
+        writeFileAtomically(a->out, t.sdl);
+        std::printf("%s (povray options:%s)\n%s", a->out.c_str(), args.c_str(), t.fidelity.format().c_str());
+      }
+      gExitCode = 0;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "compare: error: %s\n", e.what());
       gExitCode = 1;

@@ -26,11 +26,13 @@ int gExitCode = 0;
 void addImagesCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);    // cmd_run.cpp
 void addSuiteCommand(CLI::App& app);  // cmd_run.cpp
+void addTranslateCommand(CLI::App& app);  // cmd_run.cpp
 
 void registerCommands(CLI::App& app) {
   addImagesCommand(app);
   addRunCommand(app);
   addSuiteCommand(app);
+  addTranslateCommand(app);
 }
 
 namespace {

@@ -145,6 +145,7 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   SceneCompareResult r;
   r.report = writeSceneReport(opt.outDir, stem, page, ours, reference, cmp, agreement);
   r.povFile = povFile.string();
+  r.fidelity = pov.fidelity;
   r.secondsOurs = renderer.stats().seconds;
   r.secondsPov = pr.seconds;
   return r;

@@ -1,6 +1,7 @@
 // One scene compared end to end: our spectral render, the generated POV-Ray scene rendered by
 // POV-Ray, the per-pixel error, and the report page. `compare run` and `compare suite` use it.
 #pragma once
+#include "fidelity.h"
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,7 @@ struct SceneCompareOptions {
 struct SceneCompareResult {
   SceneReport report;           // metrics, verdict, index row (href relative to outDir)
   std::string povFile;          // the generated .pov
+  FidelityTable fidelity;       // what POV-Ray matches exactly, approximately, or not at all
   double secondsOurs = 0, secondsPov = 0;
 };
 

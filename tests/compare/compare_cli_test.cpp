@@ -105,3 +105,24 @@ TEST_F(CompareCli, UsageErrorsExitTwo) {
 }
 
 }  // namespace
+
+// `compare translate`: the generated POV-Ray scene and its fidelity table, no render.
+TEST_F(CompareCli, TranslateWritesThePovSceneAndItsFidelityTable) {
+  const fs::path pov = kDir / "spot.pov";
+  std::string out;
+  ASSERT_EQ(run("translate '" + std::string(SPECTRAL_SOURCE_DIR) + "/refscenes/spot.json' -o '" + pov.string() + "'", &out),
+            0)
+      << out;
+  std::ifstream in(pov);
+  const std::string sdl(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(sdl.find("#version 3.7;"), std::string::npos);
+  EXPECT_NE(sdl.find("spotlight"), std::string::npos);
+  EXPECT_NE(out.find("radius = falloff = α, tightness = c_s"), std::string::npos) << out;
+  EXPECT_NE(out.find("+W160 +H120"), std::string::npos) << out;
+  // A scene file with an error: exit 1, a message naming the file, no .pov written.
+  const fs::path bad = kDir / "bad.json", badPov = kDir / "bad.pov";
+  std::ofstream(bad) << "{\"camera\": {\"fov\": \"wide\"}}";
+  EXPECT_EQ(run("translate '" + bad.string() + "' -o '" + badPov.string() + "'", &out), 1);
+  EXPECT_NE(out.find("bad.json"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(badPov));
+}
