@@ -82,6 +82,7 @@ void addOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--threads", a->opt.threads, "threads for both renderers (0: all)");
   cmd->add_option("--pov-timeout", a->opt.povTimeoutSeconds, "seconds POV-Ray may take per scene")->capture_default_str();
   cmd->add_option("--povray", a->opt.povray, "the POV-Ray program")->capture_default_str();
+  cmd->add_flag("--jitter", a->opt.jitter, "jittered sub-pixel samples in both renderers (default: the same fixed grid)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
   cmd->footer("Exit status: 0 every agreement reached, 1 error, 2 usage, 3 a scene missed its agreement or failed.");
 }

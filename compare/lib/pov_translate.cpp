@@ -128,9 +128,15 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
     // Method 1 supersampling with threshold 0 samples every pixel on an R×R grid, jittered:
     // the nearest POV-Ray has to our stratified spp samples with a box filter.
     const int r = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp)))));
-    t.renderArgs.insert(t.renderArgs.end(), {"+A0.0", "+AM1", fmt::format("+R{}", std::min(r, 9)), "+J1.0"});
-    t.fidelity.add(fmt::format("antialiasing {} spp", spp), Fidelity::Approximate,
-                   fmt::format("POV-Ray method 1, {}×{} jittered, against our stratified samples", r, r));
+    t.renderArgs.insert(t.renderArgs.end(), {"+A0.0", "+AM1", fmt::format("+R{}", std::min(r, 9)), opt.jitter ? "+J1.0" : "+J0.0"});
+    if (opt.jitter)
+      t.fidelity.add(fmt::format("antialiasing {} spp", spp), Fidelity::Approximate,
+                     fmt::format("POV-Ray method 1, {}×{} jittered, against our stratified samples", r, r));
+    else
+      t.fidelity.add(fmt::format("antialiasing {} spp", spp), Fidelity::Approximate,
+                     fmt::format("both on the same {0}×{0} grid of sub-pixel centres (POV-Ray method 1, +J0; ours "
+                                 "pixel sampling \"grid\"); POV-Ray adds its pixel-centre sample: (centre + {1})/{2}",
+                                 r, r * r, r * r + 1));
   } else {
     t.renderArgs.push_back("-A");
     t.fidelity.add("antialiasing off", Fidelity::Exact, "one ray through each pixel centre");

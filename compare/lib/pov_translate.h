@@ -11,6 +11,9 @@ namespace spectral::compare {
 struct PovTranslateOptions {
   std::string colorSpace;  // working space of the comparison; empty: the scene's own
   int spp = 0;             // 0: the scene's samples per pixel
+  // Jittered supersampling (+J1) or POV-Ray's fixed grid of sub-pixel centres (+J0), which is
+  // our PixelSampling::Grid when spp is a square.
+  bool jitter = true;
 };
 
 struct PovTranslation {

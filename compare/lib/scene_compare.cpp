@@ -1,6 +1,7 @@
 #include "scene_compare.h"
 
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,12 +22,14 @@ Agreement agreementFromSceneJson(const std::string& compareJson, const std::stri
   if (compareJson.empty()) return a;
   const auto j = nlohmann::json::parse(compareJson);
   const std::vector<std::string> keys{"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e",
-                                      "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp", "block"};
+                                      "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp", "block", "jitter"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
       throw std::runtime_error(fmt::format("{}: at /compare/{}: unknown key (known: {})", scenePath, it.key(),
                                            fmt::join(keys, ", ")));
-    if (it.key() != "reason" && !it->is_number())
+    if (it.key() == "jitter") {
+      if (!it->is_boolean()) throw std::runtime_error(fmt::format("{}: at /compare/jitter: expected true or false", scenePath));
+    } else if (it.key() != "reason" && !it->is_number())
       throw std::runtime_error(fmt::format("{}: at /compare/{}: expected a number", scenePath, it.key()));
   }
   auto num = [&](const char* k) -> std::optional<double> {
@@ -60,9 +63,11 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   const std::string stem = scenePath.stem().string();
   const Agreement agreement = agreementFromSceneJson(scene.compareJson, scenePath.string());
   int spp = opt.spp, block = 1;
+  bool jitter = opt.jitter;
   if (!scene.compareJson.empty()) {
     const auto j = nlohmann::json::parse(scene.compareJson);
     if (spp <= 0 && j.contains("spp")) spp = j["spp"].get<int>();
+    if (j.contains("jitter") && !opt.jitter) jitter = j["jitter"].get<bool>();
     if (j.contains("block")) {
       const double b = j["block"].get<double>();
       if (!(b >= 1 && b <= 64 && b == static_cast<int>(b)))
@@ -78,6 +83,12 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   // Ours.
   RenderOptions ro = RenderOptions::fromScene(scene.render);
   if (spp > 0) ro.spp = spp;
+  // Without jitter both renderers sample the same sub-pixel grid (POV-Ray's +J0 supersampling
+  // and our strata centres), so that antialiasing noise does not mask model differences; this
+  // needs a square number of samples of at most 9 × 9 (POV-Ray's +R limit).
+  const int root = static_cast<int>(std::lround(std::sqrt(static_cast<double>(ro.spp))));
+  if (!jitter && ro.spp > 1 && root * root == ro.spp && root <= 9) ro.pixelSampling = PixelSampling::Grid;
+  else jitter = true;
   ro.threads = opt.threads;
   ro.progress = !opt.quiet;
   Renderer renderer(scene, ro);
@@ -95,6 +106,7 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   PovTranslateOptions po;
   po.colorSpace = scene.render.colorSpace;
   po.spp = ro.spp;
+  po.jitter = jitter;
   const PovTranslation pov = translateToPov(scene, po);
   const fs::path povFile = work / "scene.pov";
   writeFileAtomically(povFile, pov.sdl);
@@ -120,7 +132,8 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
                         {"samples per pixel", std::to_string(ro.spp)},
                         {"seed", std::to_string(ro.seed)},
                         {"threads", std::to_string(renderer.stats().threads)},
-                        {"working space", scene.render.colorSpace}};
+                        {"working space", scene.render.colorSpace},
+                        {"pixel samples", jitter ? "stratified, jittered" : "the strata centres (fixed grid, as POV-Ray's +J0)"}};
   page.reference.label = "POV-Ray 3.7";
   page.reference.source = (work / "pov.exr").string();
   page.reference.seconds = pr.seconds;

@@ -17,6 +17,9 @@ struct SceneCompareOptions {
   double povTimeoutSeconds = 600.0;
   std::string povray = "povray";  // the POV-Ray program
   bool quiet = false;
+  // Jittered sub-pixel samples in both renderers; off (the default, or the scene's
+  // compare.jitter), both use the same fixed grid when spp is a square up to 81.
+  bool jitter = false;
 };
 
 struct SceneCompareResult {

@@ -1,6 +1,6 @@
 // spectral render SCENE -o OUT.exr [--png OUT.png] [--spectral-exr OUT.exr] [--wavelengths N]
 //                [--spp N] [--seed S] [--threads N] [--quiet] [--ocio CONFIG] [--color-space CS]
-//                [--display D] [--view V] [--sampling visible|uniform|even] [--pixel jitter|center]
+//                [--display D] [--view V] [--sampling visible|uniform|even] [--pixel jitter|center|grid]
 //                [--spectral-bins B]
 // Values given on the command line override the scene file's "render" block.
 #include <CLI/CLI.hpp>
@@ -89,7 +89,7 @@ int runRender(const RenderArgs& a) {
   if (a.seed) opt.seed = *a.seed;
   if (a.threads) opt.threads = *a.threads;
   if (a.sampling) opt.sampling = parseSampling(*a.sampling);
-  opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : PixelSampling::Jitter;
+  opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : a.pixel == "grid" ? PixelSampling::Grid : PixelSampling::Jitter;
   opt.progress = !a.quiet;
   opt.spectralBins = a.spectralExr.empty() ? 0 : a.spectralBins;
 
@@ -152,7 +152,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "render threads (0: all)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--sampling", args->sampling, "wavelength sampling: visible, uniform or even")
       ->check(CLI::IsMember({"visible", "uniform", "even"}));
-  cmd->add_option("--pixel", args->pixel, "pixel sampling: jitter or center")->check(CLI::IsMember({"jitter", "center"}));
+  cmd->add_option("--pixel", args->pixel, "pixel sampling: jitter (stratified), center, or grid (the strata centres)")
+      ->check(CLI::IsMember({"jitter", "center", "grid"}));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar or summary");
   cmd->add_option("--ocio", args->ocio, "OpenColorIO config (default: $OCIO, else the shipped config)");
   cmd->add_option("--color-space", args->colorSpace, "working colour space of the EXR (default: the scene's)");

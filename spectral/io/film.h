@@ -8,6 +8,7 @@
 
 #include "../color/colorimetry.h"
 #include "../core/sampled_spectrum.h"
+#include "../core/spectrum.h"
 #include "../core/wavelengths.h"
 #include "image_buffer.h"
 
@@ -102,6 +103,10 @@ class Film {
     xyz_[p] += Imath::V3d(xyz.x, xyz.y, xyz.z);
     weight_[p] += weight;
   }
+
+  // ∫ S(λ)·cmf(λ) dλ over 360–830 nm with this film's observer: what addSample's estimate of a
+  // radiance L·S(λ) converges to, per unit of L (trapezoid rule at 0.05 nm on the 1 nm tables).
+  Imath::V3d xyzIntegral(const Spectrum& s) const;
 
   // Normalised XYZ of a pixel (sum / weight sum), Y = 1 for unit radiance.
   Imath::V3d pixelXyz(int x, int y) const;

@@ -20,12 +20,19 @@ class ReducedIntegrator : public Integrator<N> {
 
   SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                         RayCounters& counters) const override {
+    return shape_.sample(w) * L1(ray, w, sampler, counters);
+  }
+
+  // The radiance L₁ of the reduced scene along the ray: the whole sample is L₁·S(λ). The
+  // renderer gives the film its exact colour L₁·∫S·cmf dλ (Film::xyzIntegral), so a separable
+  // scene has no colour noise from the wavelength sampling.
+  float L1(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler, RayCounters& counters) const {
     SampledWavelengths<1> w1;
     w1.lambda[0] = w.lambda[0];
     w1.pdf[0] = w.pdf[0];
-    const SampledSpectrum<1> L1 = inner_->Li(ray, w1, sampler, counters);
-    return shape_.sample(w) * L1[0];
+    return inner_->Li(ray, w1, sampler, counters)[0];
   }
+  const Spectrum& shape() const { return shape_; }
 
   const Scene& reducedScene() const { return *reduced_; }
 

@@ -1,5 +1,7 @@
 #include "renderer.h"
 
+#include "reduced_integrator.h"
+
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -176,14 +178,13 @@ int evenHeroBlock(int s, int n) {
 
 // Adds a sample at film position (fx, fy) to every pixel the filter reaches.
 template <int N>
-void splat(Film& film, const PixelFilter& f, float fx, float fy, const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) {
+void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Prepared<N>& prep) {
   const float r = f.radius();
   const int xa = std::max(0, static_cast<int>(std::ceil(fx - 0.5f - r)));
   const int xb = std::min(film.width() - 1, static_cast<int>(std::floor(fx - 0.5f + r)));
   const int ya = std::max(0, static_cast<int>(std::ceil(fy - 0.5f - r)));
   const int yb = std::min(film.height() - 1, static_cast<int>(std::floor(fy - 0.5f + r)));
   if (xa > xb || ya > yb) return;
-  const auto prep = film.prepare(L, w);
   float gx[64];
   const int nx = std::min(xb - xa + 1, 64);
   for (int i = 0; i < nx; ++i) gx[i] = f.eval1D(static_cast<float>(xa + i) + 0.5f - fx);
@@ -205,6 +206,11 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
   const PixelStrata strata(opt_.spp);
   const bool single = filter_->singlePixel();
   const auto spp = static_cast<std::uint64_t>(opt_.spp);
+  // A spectrally separable scene (the wavelength skip): every sample is L₁·S(λ), and the film
+  // gets its exact colour L₁·∫S·cmf dλ; the spectral bins still take the sampled values.
+  const auto* reduced = dynamic_cast<const ReducedIntegrator<N>*>(&integrator);
+  const Imath::V3d shapeXyz = reduced ? film.xyzIntegral(reduced->shape()) : Imath::V3d(0.0);
+  const Imath::V3f shapeXyzF(static_cast<float>(shapeXyz.x), static_cast<float>(shapeXyz.y), static_cast<float>(shapeXyz.z));
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       // Which stratum the first sample takes: a pure hash of the pixel, as everything else.
@@ -215,9 +221,9 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
                         static_cast<std::uint32_t>(s));
         float ox = 0.5f, oy = 0.5f;
         sampler.setDimension(kSamplerDimPixel);
-        if (opt_.pixelSampling == PixelSampling::Jitter) {
+        if (opt_.pixelSampling != PixelSampling::Center) {
           const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
-          const auto j = sampler.get2D();
+          const auto j = opt_.pixelSampling == PixelSampling::Jitter ? sampler.get2D() : std::array<float, 2>{0.5f, 0.5f};
           ox = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
           oy = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
@@ -232,11 +238,18 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
         const Ray ray = camera_->generateRay(static_cast<float>(x) + ox, static_cast<float>(y) + oy);
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
-        const SampledSpectrum<N> L = integrator.Li(ray, w, sampler, counters);
+        Film::Prepared<N> prep;
+        if (reduced) {
+          const float L1 = reduced->L1(ray, w, sampler, counters);
+          prep = film.prepare(reduced->shape().sample(w) * L1, w);
+          prep.xyz = shapeXyzF * L1;
+        } else {
+          prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);
+        }
         if (single)
-          film.addSample(x, y, L, w);
+          film.addPrepared(x, y, prep, 1.0f);
         else
-          splat(film, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, L, w);
+          splat(film, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, prep);
       }
     }
   return counters;

@@ -22,6 +22,7 @@ class PixelFilter;
 enum class PixelSampling {
   Jitter,  // uniform over the pixel's square (box filter)
   Center,  // always the pixel centre (reference renders, tests)
+  Grid,    // the centres of the pixel's strata: deterministic, POV-Ray's supersampling grid (compare)
 };
 
 struct RenderOptions {

@@ -2,6 +2,8 @@
 // the cut-off's stated bound), less work counted in RayCounters.
 #include <gtest/gtest.h>
 
+#include "spectral/color/colorimetry.h"
+
 #include <cmath>
 
 #include "local_test_util.h"
@@ -154,12 +156,31 @@ TEST(Skip, SeparableScenesAreShadedAtOneWavelength) {
   s.fog = f;
   const SceneAnalysis an = analyseScene(s);
   ASSERT_TRUE(an.separable) << an.notSeparable;
+  // The reduced render gives every sample its exact colour L₁·∫S·cmf dλ: each lit pixel has
+  // the blackbody's chromaticity (from the independent colorimetry code; 1e-5 is float
+  // accumulation), and the image's total luminance is what the N-wavelength estimate of the
+  // full render gives within its noise (2 spp: a few tenths of a per cent over the image, 1 %
+  // is the bound).
+  const Imath::V3d bb = emissionToXyz(Spectrum::blackbody(3500));
+  const double bx = bb.x / (bb.x + bb.y + bb.z), by = bb.y / (bb.x + bb.y + bb.z);
   for (int N : {4, 16}) {
     SkipOptions on = none(), off = none();
     on.reduceWavelengths = true;
     const Result a = render(s, on, N), b = render(s, off, N);
-    // Float rounding of the products in another order: 1e-5 of the peak.
-    EXPECT_LT(maxRelativeDifference(a.film, b.film), 1e-5) << "N = " << N;
+    double ya = 0.0, yb = 0.0;
+    int lit = 0;
+    for (int y = 0; y < a.film.height(); ++y)
+      for (int x = 0; x < a.film.width(); ++x) {
+        const Imath::V3d p = a.film.pixelXyz(x, y);
+        ya += p.y;
+        yb += b.film.pixelXyz(x, y).y;
+        if (p.y <= 0.0) continue;
+        ++lit;
+        EXPECT_NEAR(p.x / (p.x + p.y + p.z), bx, 1e-5) << x << "," << y << " N = " << N;
+        EXPECT_NEAR(p.y / (p.x + p.y + p.z), by, 1e-5) << x << "," << y << " N = " << N;
+      }
+    EXPECT_GT(lit, a.film.width() * a.film.height() / 4);
+    EXPECT_NEAR(ya / yb, 1.0, 0.01) << "N = " << N;
     EXPECT_EQ(a.rays.shadingPoints, b.rays.shadingPoints);
     EXPECT_EQ(a.rays.shadedWavelengths, a.rays.shadingPoints);      // 1 per point
     EXPECT_EQ(b.rays.shadedWavelengths, b.rays.shadingPoints * N);  // N per point
