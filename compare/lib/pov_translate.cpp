@@ -53,6 +53,13 @@ std::string fogBlock(const spectral::Fog& f, const spectral::RgbColorSpace& cs, 
 }
 
 std::string shapeGeometry(const spectral::Shape& s) {
+  if (s.box) {
+    // POV-Ray's box with our transform (the same row-vector matrix layout as Imath's).
+    const Imath::M44f& m = s.transform;
+    return fmt::format("box {{\n  {}, {}\n  {}\n", vec((*s.box)[0]), vec((*s.box)[1]),
+                       sdl::matrix(Vec3(m[0][0], m[0][1], m[0][2]), Vec3(m[1][0], m[1][1], m[1][2]),
+                                   Vec3(m[2][0], m[2][1], m[2][2]), Vec3(m[3][0], m[3][1], m[3][2])));
+  }
   switch (s.type) {
     case spectral::ShapeType::Sphere: return fmt::format("sphere {{\n  {}, {:.7g}\n", vec(s.center), s.radius);
     case spectral::ShapeType::Plane: {

@@ -118,6 +118,9 @@ struct Shape {
   std::vector<Vec3> positions, normals;
   std::vector<Imath::V2f> uvs;
   std::vector<std::array<int, 3>> triangles;
+  // A "box" of the file: its object-space corners (min, max); the shape is its 12-triangle mesh
+  // in world space, and `transform` maps these corners to it (for exporters such as POV-Ray's).
+  std::optional<std::array<Vec3, 2>> box;
   // Object to world, as given (already applied to the fields above). Imath's row-vector
   // convention: world = object * transform (translation in transform[3][0..2]).
   Imath::M44f transform;

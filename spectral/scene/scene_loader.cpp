@@ -43,7 +43,28 @@ SceneError::SceneError(std::string file, int line, int column, std::string jsonP
 
 namespace {
 
-const std::vector<std::string> kShapeTypes{"sphere", "plane", "quad", "mesh"};
+const std::vector<std::string> kShapeTypes{"sphere", "plane", "quad", "mesh", "box"};
+constexpr size_t kBoxTypeIndex = 4;  // "box": a Mesh with Shape::box set
+
+// The 12 triangles of an axis-aligned box, counter-clockwise seen from outside.
+void boxMesh(const Vec3& lo, const Vec3& hi, Shape& sh) {
+  sh.positions.clear();
+  for (int i = 0; i < 8; ++i) sh.positions.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  // Each face: its four corners in order around it, and its outward normal.
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  const Vec3 out[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  sh.triangles.clear();
+  for (int f = 0; f < 6; ++f) {
+    std::array<int, 3> a{faces[f][0], faces[f][1], faces[f][2]}, b{faces[f][0], faces[f][2], faces[f][3]};
+    const Vec3 n = (sh.positions[a[1]] - sh.positions[a[0]]) % (sh.positions[a[2]] - sh.positions[a[0]]);
+    if (n.dot(out[f]) < 0.0f) {
+      std::swap(a[1], a[2]);
+      std::swap(b[1], b[2]);
+    }
+    sh.triangles.push_back(a);
+    sh.triangles.push_back(b);
+  }
+}
 
 // Builds a Scene from the parsed document; every error is a JsonPathError.
 class Builder {
@@ -198,12 +219,14 @@ class Builder {
     if (!j.contains("type")) {
       std::vector<std::string> all = common;
       all.insert(all.end(), {"center", "radius", "point", "normal", "corner", "edge1", "edge2", "points", "positions",
-                             "triangles", "normals", "uvs", "file"});
+                             "triangles", "normals", "uvs", "file", "min", "max"});
       (void)ObjectReader(j, p, "an object", all);
       failAt(p, fmt::format("missing key 'type' in an object; expected one of: {}", fmt::join(kShapeTypes, ", ")));
     }
     Shape sh;
-    sh.type = static_cast<ShapeType>(readChoice(j["type"], jsonPointerAppend(p, "type"), kShapeTypes));
+    const size_t typeIndex = readChoice(j["type"], jsonPointerAppend(p, "type"), kShapeTypes);
+    const bool isBox = typeIndex == kBoxTypeIndex;
+    sh.type = isBox ? ShapeType::Mesh : static_cast<ShapeType>(typeIndex);
     sh.sourceType = sh.type;
     sh.name = fmt::format("objects[{}]", index);
     std::vector<std::string> keys = common;
@@ -211,9 +234,12 @@ class Builder {
       case ShapeType::Sphere: keys.insert(keys.end(), {"center", "radius"}); break;
       case ShapeType::Plane: keys.insert(keys.end(), {"point", "normal"}); break;
       case ShapeType::Quad: keys.insert(keys.end(), {"corner", "edge1", "edge2", "points"}); break;
-      case ShapeType::Mesh: keys.insert(keys.end(), {"positions", "triangles", "normals", "uvs", "file"}); break;
+      case ShapeType::Mesh:
+        if (isBox) keys.insert(keys.end(), {"min", "max"});
+        else keys.insert(keys.end(), {"positions", "triangles", "normals", "uvs", "file"});
+        break;
     }
-    const ObjectReader r(j, p, fmt::format("a {}", kShapeTypes[static_cast<size_t>(sh.type)]), keys);
+    const ObjectReader r(j, p, fmt::format("a {}", kShapeTypes[typeIndex]), keys);
     if (const auto* v = r.find("name")) sh.name = readString(*v, r.path("name"));
     sh.material = materialRef(r.require("material"), r.path("material"), s);
     Transform t;
@@ -282,7 +308,14 @@ class Builder {
         break;
       }
       case ShapeType::Mesh: {
-        if (const auto* f = r.find("file")) {
+        if (isBox) {
+          const Vec3 lo = readVec3(r.require("min"), r.path("min")), hi = readVec3(r.require("max"), r.path("max"));
+          if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z))
+            failAt(r.path("max"), fmt::format("expected max > min in x, y and z, found min [{}, {}, {}] and max [{}, {}, {}]",
+                                              lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
+          sh.box = std::array<Vec3, 2>{lo, hi};
+          boxMesh(lo, hi, sh);
+        } else if (const auto* f = r.find("file")) {
           for (const char* k : {"positions", "triangles", "normals", "uvs"})
             if (r.has(k)) failAt(r.path(k), fmt::format("a mesh takes either \"file\" or inline data, not both ('{}')", k), true);
           const std::string rel = readString(*f, r.path("file"));

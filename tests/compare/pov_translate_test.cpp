@@ -153,6 +153,16 @@ TEST(PovTranslate, CheckerTextureMapsOurPlaneCoordinates) {
   EXPECT_EQ(find(t.fidelity, "checker")->level, Fidelity::Exact);
 }
 
+TEST(PovTranslate, BoxIsPovRaysBoxUnderOurTransform) {
+  const Scene s = scene(std::string("{") + kCamera + R"(,
+    "materials": {"m": {"model": "lambert", "kd": 0.5}},
+    "lights": [{"type": "point", "position": [0, 5, -2], "I": 1}],
+    "objects": [{"type": "box", "min": [-1, 0, -1], "max": [1, 2, 1], "material": "m",
+                 "transform": {"scale": 2, "translate": [0, 0, 3]}}]})");
+  const PovTranslation t = translateToPov(s);
+  EXPECT_TRUE(has(t.sdl, "box {\n  <-1, 0, -1>, <1, 2, 1>\n  matrix <2, 0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 3>")) << t.sdl;
+}
+
 TEST(PovTranslate, FidelityTableListsARepeatedStatementOnce) {
   FidelityTable t;
   t.add("a", Fidelity::Exact, "x");

@@ -144,5 +144,41 @@ TEST(SceneLoader, Defaults) {
   EXPECT_EQ(s.render.colorSpace, "lin_rec709");
 }
 
+// A "box" becomes its 12-triangle mesh in world space, every face counter-clockwise seen from
+// outside (its normal points away from the centre), and keeps its corners and transform for
+// exporters; max ≤ min in any axis is an error at /objects/0/max.
+TEST(SceneLoader, BoxIsAClosedOutwardMesh) {
+  const Scene s = parseScene(R"({"materials": {"m": {"kd": 0.5}},
+    "objects": [{"type": "box", "min": [-1, 0, -2], "max": [1, 3, 2], "material": "m",
+                 "transform": {"rotate": {"axis": [0, 1, 0], "angle": 30}, "translate": [5, 0, 0]}}]})",
+                             "box.json");
+  ASSERT_EQ(s.shapes.size(), 1u);
+  const Shape& b = s.shapes[0];
+  EXPECT_EQ(b.type, ShapeType::Mesh);
+  ASSERT_TRUE(b.box.has_value());
+  EXPECT_EQ((*b.box)[0], Vec3(-1, 0, -2));
+  EXPECT_EQ((*b.box)[1], Vec3(1, 3, 2));
+  ASSERT_EQ(b.positions.size(), 8u);
+  ASSERT_EQ(b.triangles.size(), 12u);
+  Vec3 centre(0.0f);
+  for (const auto& p : b.positions) centre += p / 8.0f;
+  EXPECT_NEAR(centre.x, 5.0f, 1e-5f);  // the transform is applied
+  EXPECT_NEAR(centre.y, 1.5f, 1e-5f);
+  for (const auto& t : b.triangles) {
+    const Vec3 a = b.positions[t[0]], c = b.positions[t[1]], d = b.positions[t[2]];
+    const Vec3 n = (c - a) % (d - a);
+    EXPECT_GT(n.dot((a + c + d) / 3.0f - centre), 0.0f);
+  }
+  try {
+    (void)parseScene(R"({"materials": {"m": {"kd": 0.5}},
+      "objects": [{"type": "box", "min": [0, 0, 0], "max": [1, 0, 1], "material": "m"}]})",
+                     "bad.json");
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/objects/0/max"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("max > min"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace spectral
