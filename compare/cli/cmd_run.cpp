@@ -109,6 +109,7 @@ void addTranslateCommand(CLI::App& app) {
   struct Args {
     std::string scene, out, colorSpace;
     int spp = 0;
+    bool radiosity = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("translate", "Write the POV-Ray 3.7 scene of SCENE and print its fidelity table");
@@ -116,12 +117,14 @@ void addTranslateCommand(CLI::App& app) {
   cmd->add_option("-o,--out", a->out, "the .pov file to write (default: print it)");
   cmd->add_option("--color-space", a->colorSpace, "working space of the RGB colours (default: the scene's)");
   cmd->add_option("--spp", a->spp, "samples per pixel for the render options (0: the scene's)");
+  cmd->add_flag("--radiosity", a->radiosity, "add POV-Ray radiosity to global_settings (diffuse interreflection)");
   cmd->callback([a] {
     try {
       const Scene scene = loadScene(a->scene);
       PovTranslateOptions po;
       po.colorSpace = a->colorSpace;
       po.spp = a->spp;
+      if (a->radiosity) po.radiosity = PovRadiosity{};
       const PovTranslation t = translateToPov(scene, po);
       std::string args;
       for (const auto& s : t.renderArgs) args += " " + s;

@@ -105,9 +105,22 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
   for (const auto& l : scene.lights)
     if (l.type == spectral::LightType::Ambient) ambient += emissionRgb(l.intensity, cs);
   // The ray tree: POV-Ray counts the camera ray as level 1; adc_bailout is our threshold.
-  o << fmt::format("global_settings {{\n  assumed_gamma 1.0\n  ambient_light {}\n  max_trace_level {}\n  adc_bailout {:.7g}\n}}\n",
+  std::string radiosity;
+  if (opt.radiosity) {
+    const PovRadiosity& r = *opt.radiosity;
+    radiosity = fmt::format(
+        "  radiosity {{\n    count {}\n    recursion_limit {}\n    error_bound {:.7g}\n    pretrace_start 0.08\n"
+        "    pretrace_end {:.7g}\n    brightness {:.7g}\n    always_sample off\n  }}\n",
+        r.count, r.recursionLimit, r.errorBound, r.pretraceEnd, r.brightness);
+    t.fidelity.add("radiosity", Fidelity::Approximate,
+                   fmt::format("POV-Ray's radiosity ({} samples, {} bounces, error bound {:.3g}): irradiance caching, "
+                               "its ambient term replaces ambient_light",
+                               r.count, r.recursionLimit, r.errorBound));
+  }
+  o << fmt::format("global_settings {{\n  assumed_gamma 1.0\n  ambient_light {}\n  max_trace_level {}\n  adc_bailout {:.7g}\n{}}}\n",
                    rgb(ambient), std::max(1, scene.render.maxDepth + 1),
-                   scene.render.algorithm == spectral::GlobalAlgorithm::Local ? 1.0 / 255.0 : scene.render.threshold);
+                   scene.render.algorithm == spectral::GlobalAlgorithm::Local ? 1.0 / 255.0 : scene.render.threshold,
+                   radiosity);
   o << "background { rgb 0 }\n";
   o << cameraBlock(scene.camera, t.fidelity);
   if (scene.render.algorithm != spectral::GlobalAlgorithm::Local)

@@ -1,5 +1,6 @@
 // Translates a scene (the single source of truth) into POV-Ray 3.7 scene description language.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,12 +9,24 @@
 
 namespace spectral::compare {
 
+// POV-Ray's radiosity (global_settings { radiosity { … } }), for comparing diffuse
+// interreflection against our radiosity path once it exists. POV-Ray then takes the ambient
+// term from the gathered light instead of ambient_light (3.7 semantics).
+struct PovRadiosity {
+  int count = 400;            // samples per gather
+  int recursionLimit = 3;     // bounces
+  double errorBound = 0.5;
+  double pretraceEnd = 0.01;  // size of the last pretrace pass's blocks, a fraction of the image
+  double brightness = 1.0;
+};
+
 struct PovTranslateOptions {
   std::string colorSpace;  // working space of the comparison; empty: the scene's own
   int spp = 0;             // 0: the scene's samples per pixel
   // Jittered supersampling (+J1) or POV-Ray's fixed grid of sub-pixel centres (+J0), which is
   // our PixelSampling::Grid when spp is a square.
   bool jitter = true;
+  std::optional<PovRadiosity> radiosity;  // unset: no radiosity block
 };
 
 struct PovTranslation {

@@ -163,6 +163,27 @@ TEST(PovTranslate, BoxIsPovRaysBoxUnderOurTransform) {
   EXPECT_TRUE(has(t.sdl, "box {\n  <-1, 0, -1>, <1, 2, 1>\n  matrix <2, 0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 3>")) << t.sdl;
 }
 
+TEST(PovTranslate, RadiosityGoesIntoGlobalSettingsOnlyWhenAsked) {
+  const Scene s = loadScene(std::string(SPECTRAL_SOURCE_DIR) + "/refscenes/cornell_box.json");
+  EXPECT_FALSE(has(translateToPov(s).sdl, "radiosity"));
+  PovTranslateOptions o;
+  o.radiosity = PovRadiosity{};
+  o.radiosity->count = 50;
+  const PovTranslation t = translateToPov(s, o);
+  EXPECT_TRUE(has(t.sdl, "global_settings {")) << t.sdl.substr(0, 600);
+  EXPECT_TRUE(has(t.sdl, "  radiosity {\n    count 50\n    recursion_limit 3")) << t.sdl.substr(0, 600);
+  ASSERT_NE(find(t.fidelity, "radiosity"), nullptr);
+  // POV-Ray parses it (a tiny render, radiosity pretrace included).
+  const fs::path work = fs::temp_directory_path() / fmt::format("pov_radiosity_test_{}", ::getpid());
+  fs::create_directories(work);
+  { std::ofstream(work / "scene.pov") << t.sdl; }
+  const ProcessResult r =
+      runProcess({"povray", "-D", "-V", "+FE", "+Oout.exr", "+Iscene.pov", "+W16", "+H16", "-A"}, work.string(), 120);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(has(r.output, "Parse Warning")) << r.output;
+  fs::remove_all(work);
+}
+
 TEST(PovTranslate, FidelityTableListsARepeatedStatementOnce) {
   FidelityTable t;
   t.add("a", Fidelity::Exact, "x");
