@@ -24,26 +24,30 @@ GoniometricSpotFit fitGoniometricSpot(const spectral::GoniometricTable& t) {
     for (size_t h = 0; h < nh; ++h)
       if (std::fabs(t.at(h, v) - profile[v]) > 1e-6 * std::max(1.0f, t.maxValue)) f.rotationallySymmetric = false;
   }
-  f.i0 = t.vertical.front() == 0.0f ? profile.front() : 0.0;
-  // The cone: the first vertical angle from which on every value is zero.
-  size_t last = nv;
-  while (last > 0 && profile[last - 1] <= 0.0) --last;
-  f.coneDeg = last < nv ? t.vertical[last] : 180.0;
-  f.coneDeg = std::min(f.coneDeg, 90.0);
+  // The averaged profile as (angle from the spotlight's axis, value), that angle increasing.
+  const size_t peak = static_cast<size_t>(std::max_element(profile.begin(), profile.end()) - profile.begin());
+  f.reversed = t.vertical[peak] > 90.0f;
+  std::vector<std::pair<double, double>> p;
+  for (size_t v = 0; v < nv; ++v) p.push_back({f.reversed ? 180.0 - t.vertical[v] : t.vertical[v], profile[v]});
+  std::sort(p.begin(), p.end());
+  f.i0 = p.front().first == 0.0 ? p.front().second : 0.0;
+  // The cone: the first angle from which on every value is zero.
+  size_t last = p.size();
+  while (last > 0 && p[last - 1].second <= 0.0) --last;
+  f.coneDeg = std::min(last < p.size() ? p[last].first : 180.0, 90.0);
   // Least squares through the origin of ln(I/i0) = t·ln(cos γ), over 0 < γ < cone with I > 0.
   double sxy = 0.0, sxx = 0.0;
-  for (size_t v = 0; v < nv; ++v) {
-    const double g = t.vertical[v] * M_PI / 180.0, c = std::cos(g);
-    if (t.vertical[v] <= 0.0f || t.vertical[v] >= f.coneDeg || profile[v] <= 0.0 || f.i0 <= 0.0 || c <= 0.0) continue;
-    const double x = std::log(c), y = std::log(profile[v] / f.i0);
+  for (const auto& [g, value] : p) {
+    const double c = std::cos(g * M_PI / 180.0);
+    if (g <= 0.0 || g >= f.coneDeg || value <= 0.0 || f.i0 <= 0.0 || c <= 0.0) continue;
+    const double x = std::log(c), y = std::log(value / f.i0);
     sxy += x * y;
     sxx += x * x;
   }
   f.tightness = sxx > 0.0 ? std::max(0.0, sxy / sxx) : 0.0;
-  for (size_t v = 0; v < nv; ++v) {
-    const double g = t.vertical[v];
+  for (const auto& [g, value] : p) {
     const double model = g < f.coneDeg ? f.i0 * std::pow(std::cos(g * M_PI / 180.0), f.tightness) : 0.0;
-    if (f.i0 > 0.0) f.maxRelError = std::max(f.maxRelError, std::fabs(model - profile[v]) / f.i0);
+    if (f.i0 > 0.0) f.maxRelError = std::max(f.maxRelError, std::fabs(model - value) / f.i0);
   }
   return f;
 }
@@ -145,11 +149,13 @@ std::string povLight(const spectral::Light& l, const spectral::RgbColorSpace& cs
   } else if (l.type == spectral::LightType::Goniometric && l.goniometric) {
     const GoniometricSpotFit f = fitGoniometricSpot(*l.goniometric);
     colour *= f.i0;
-    spot = spotlightLines(l.position + l.direction.normalized(), f.coneDeg, f.coneDeg, f.tightness);
+    const Vec3 axis = f.reversed ? -l.direction.normalized() : l.direction.normalized();
+    spot = spotlightLines(l.position + axis, f.coneDeg, f.coneDeg, f.tightness);
     fid.add(name + " goniometric", Fidelity::Approximate,
             fmt::format("POV-Ray has no intensity tables: spotlight I(0)·cos^{:.3g}(γ) for γ < {:.3g}°, fitted to the "
-                        "table{}; largest deviation {:.2g} of I(0)",
+                        "table{}{}; largest deviation {:.2g} of I(0)",
                         f.tightness, f.coneDeg, f.rotationallySymmetric ? "" : " averaged over C (it is not symmetric)",
+                        f.reversed ? ", γ from the reversed axis (the table lights the far hemisphere)" : "",
                         f.maxRelError));
   }
   return fmt::format("light_source {{\n  {}\n  color {}\n{}{}}}\n", vec(l.position), rgb(colour), spot, fade.sdl);

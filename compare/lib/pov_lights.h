@@ -20,6 +20,9 @@ std::string povLight(const spectral::Light& light, const spectral::RgbColorSpace
 struct GoniometricSpotFit {
   double i0 = 0.0, tightness = 0.0, coneDeg = 90.0, maxRelError = 0.0;
   bool rotationallySymmetric = true;
+  // The table sends most light into γ > 90° (e.g. a 90–180° uplight): the spotlight points
+  // against the table's axis, and γ above is measured from that reversed axis.
+  bool reversed = false;
 };
 GoniometricSpotFit fitGoniometricSpot(const spectral::GoniometricTable& t);
 

@@ -81,6 +81,20 @@ TEST(PovLights, GoniometricCosinePowerTableFitsItsExponent) {
   EXPECT_TRUE(f.rotationallySymmetric);
 }
 
+TEST(PovLights, GoniometricUplightFitsAboutTheReversedAxis) {
+  // A 90–180° table (nothing below the horizontal plane): 100·cos²(180° − γ).
+  std::vector<double> v, vals;
+  for (int g = 90; g <= 180; g += 10) {
+    v.push_back(g);
+    vals.push_back(100.0 * std::pow(std::cos((180 - g) * M_PI / 180.0), 2.0));
+  }
+  const GoniometricSpotFit f = fitGoniometricSpot(makeTypeCTable(v, {0.0}, vals, 1.0, "up"));
+  EXPECT_TRUE(f.reversed);
+  EXPECT_NEAR(f.i0, 100.0, 1e-3);
+  EXPECT_NEAR(f.tightness, 2.0, 1e-3);
+  EXPECT_LT(f.maxRelError, 1e-4);
+}
+
 TEST(PovLights, AreaLightIsAGridOfLambertianLightletsAtOurStrataCentres) {
   const Scene s = scene(std::string("{") + kCamera + R"(,
     "materials": {"m": {"model": "lambert", "kd": 0.5}},
