@@ -105,8 +105,11 @@ std::string localHighlight(const spectral::Material& m, double ks, const spectra
       const double e = microfacetExponent(m);
       fid.add(name + " model", Fidelity::Approximate,
               fmt::format("Torrance–Sparrow D·G·F/(N·A) has no POV-Ray form: specular k_s·F(0) = {:.4g}, (N·H)^{:.4g} "
-                          "fitted to D at its peak; G, the 1/(N·A) growth towards grazing angles and F(θ) are lost",
-                          ks * f0, e));
+                          "fitted to D at its peak; G, the 1/(N·A) growth towards grazing angles and F(θ) are lost{}",
+                          ks * f0, e,
+                          m.ior.isConductor() ? "; a conductor's coloured F(0) becomes its luminance (POV-Ray "
+                                                "highlights have one amount)"
+                                              : ""));
       return fmt::format(" specular {:.7g} roughness {:.7g}", ks * f0, 1.0 / e);
     }
     case LocalModel::OpenGL: {
