@@ -59,59 +59,72 @@ std::string spotlightLines(const Vec3& at, double radiusDeg, double falloffDeg, 
                      radiusDeg, falloffDeg, tightness);
 }
 
-// A Lambertian emitter of exitance M as POV-Ray area light: nx × ny lightlets at the centres
-// of the strata our sampler uses (POV-Ray puts them on the corners of an (n−1)-cell grid, so
-// the axes shrink by (n−1)/n; `jitter` then moves each within its stratum, as ours), each a spotlight along the normal with tightness 1 and
-// radius = falloff = 90°: cos θ_Q exactly; area_illumination applies it per lightlet, and the
-// 1/r² of the integral is the fade of pov_attenuation.h.
+// A Lambertian emitter of exitance M as nx × ny POV-Ray lights, one at the centre of each of
+// the strata our sampler uses (on a disc: through the same concentric map), each a spotlight
+// along the normal with tightness 1 and radius = falloff = 90° (cos θ_Q exactly) and the
+// inverse-square fade of pov_attenuation.h, carrying 1/(nx·ny) of the intensity M·A/π. Separate
+// lights, not one area_light: POV-Ray's area lights multiply the lightlets' mean visibility by
+// their mean unshadowed light, where the integral (and ours) averages the products.
 std::string areaLight(const spectral::Light& l, const spectral::RgbColorSpace& cs, const std::string& name,
                       FidelityTable& fid) {
   const int n = std::max(1, l.samples);
   const int nx = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int ny = (n + nx - 1) / nx;
-  Vec3 centre, a1, a2, normal;
+  const bool quad = l.areaShape == spectral::AreaLightShape::Quad;
+  Vec3 normal, t, b;
   double area;
-  if (l.areaShape == spectral::AreaLightShape::Quad) {
-    centre = l.corner + (l.edge1 + l.edge2) * 0.5f;
-    a1 = l.edge1;
-    a2 = l.edge2;
+  if (quad) {
     const Vec3 c = l.edge1.cross(l.edge2);
     area = c.length();
     normal = c.normalized();
   } else {
-    centre = l.position;
     normal = l.direction.normalized();
-    Vec3 t = std::fabs(normal.x) < 0.9f ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    t = std::fabs(normal.x) < 0.9f ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
     t = (t - normal * t.dot(normal)).normalized();
-    a1 = t * (2.0f * l.radius);
-    a2 = normal.cross(t) * (2.0f * l.radius);
+    b = normal.cross(t);
     area = M_PI * l.radius * l.radius;
   }
   const Fade fade = mapAttenuation({1.0f, 0.0f, 0.0f});
-  // Radiance M/π over the area: the intensity along the normal is M·A/π.
-  const Imath::V3d colour = emissionRgb(l.intensity, cs) * (area / M_PI) * fade.colourScale;
+  // Radiance M/π over the area: the intensity along the normal is M·A/π, shared by the lights.
+  const Imath::V3d colour = emissionRgb(l.intensity, cs) * (area / M_PI) * fade.colourScale / (nx * ny);
   // Shapes in the light's plane (the ceiling, the emitting panel) must not shadow it: ours stop
   // the shadow segment just short of the light; POV-Ray's grazing shadow rays would hit them,
-  // so its lightlets sit a 10⁻⁴ of the light's size in front of the plane.
-  centre += normal * (1e-4f * std::max(a1.length(), a2.length()));
-  const float s1 = nx > 1 ? static_cast<float>(nx - 1) / nx : 0.0f, s2 = ny > 1 ? static_cast<float>(ny - 1) / ny : 0.0f;
-  std::string o = fmt::format("light_source {{\n  {}\n  color {}\n", vec(centre), rgb(colour));
-  o += spotlightLines(centre + normal, 90.0, 90.0, 1.0);
-  o += fmt::format("  area_light {}, {}, {}, {}\n", vec(a1 * s1), vec(a2 * s2), nx, ny);
-  if (l.areaShape == spectral::AreaLightShape::Disc) o += "  circular\n";
-  o += "  jitter\n  area_illumination on\n" + fade.sdl + "}\n";
-  if (l.areaShape == spectral::AreaLightShape::Quad)
-    fid.add(name + " area (quad)", Fidelity::Approximate,
-            fmt::format("{}×{} lightlets at our strata centres, each cos θ_Q (spotlight, tightness 1) and 1/r²: the "
-                        "same integral, both jittered within the same strata; but POV-Ray multiplies the lightlets' mean visibility by their "
-                        "mean unshadowed light, we average the products: they differ in penumbrae and where some "
-                        "lightlets are below a surface's horizon",
-                        nx, ny));
-  else
-    fid.add(name + " area (disc)", Fidelity::Approximate,
-            fmt::format("circular {}×{} lightlets (POV-Ray's shell map, not our concentric map), each cos θ_Q and 1/r²",
-                        nx, ny));
-  if (l.twoSided) fid.add(name + " two-sided", Fidelity::None, "POV-Ray's lightlets emit on the front side only");
+  // so its lights sit a 10⁻⁴ of the light's size in front of the plane.
+  const float size = quad ? std::max(l.edge1.length(), l.edge2.length()) : 2.0f * l.radius;
+  const Vec3 lift = normal * (1e-4f * size);
+  std::string o;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const float u = (static_cast<float>(i) + 0.5f) / nx, v = (static_cast<float>(j) + 0.5f) / ny;
+      Vec3 p;
+      if (quad) {
+        p = l.corner + l.edge1 * u + l.edge2 * v;
+      } else {
+        // Shirley & Chiu's concentric map of the square onto the disc.
+        const float a = 2.0f * u - 1.0f, c = 2.0f * v - 1.0f;
+        float r = 0.0f, phi = 0.0f;
+        if (a != 0.0f || c != 0.0f) {
+          if (std::fabs(a) > std::fabs(c)) {
+            r = a;
+            phi = static_cast<float>(M_PI / 4.0) * (c / a);
+          } else {
+            r = c;
+            phi = static_cast<float>(M_PI / 2.0) - static_cast<float>(M_PI / 4.0) * (a / c);
+          }
+        }
+        p = l.position + (t * std::cos(phi) + b * std::sin(phi)) * (r * l.radius);
+      }
+      p += lift;
+      o += fmt::format("light_source {{\n  {}\n  color {}\n", vec(p), rgb(colour));
+      o += spotlightLines(p + normal, 90.0, 90.0, 1.0);
+      o += fade.sdl + "}\n";
+    }
+  fid.add(name + (quad ? " area (quad)" : " area (disc)"), Fidelity::Approximate,
+          fmt::format("{}×{} POV-Ray lights at the centres of our strata{}, each cos θ_Q (spotlight, tightness 1) "
+                      "and 1/r² with its own shadow ray: the same sum as ours with fixed instead of jittered points "
+                      "(a midpoint rule against our stratified estimate; they differ by noise and penumbra banding)",
+                      nx, ny, quad ? "" : " (the concentric map)"));
+  if (l.twoSided) fid.add(name + " two-sided", Fidelity::None, "the POV-Ray lights emit on the front side only");
   return o;
 }
 

@@ -60,11 +60,10 @@ scene = {
     ],
     "objects": objects,
     "render": {"wavelengths": 8, "spp": 16, "seed": 1},
-    "compare": {"max_mean_delta_e": 3.0, "max_p99_delta_e": 15.0, "spp": 16,
+    "compare": {"max_mean_delta_e": 2.0, "max_p99_delta_e": 10.0, "spp": 16,
                 "reason": "measured spectra reduced to RGB for POV-Ray: products of non-flat spectra are not RGB "
-                          "products, so the colours differ by a few ΔE00; the area light is a grid of cos θ_Q "
-                          "lightlets in POV-Ray, which averages visibility and light separately (fidelity table). "
-                          "Measured at 16 spp: mean 1.68, p99 8.1"},
+                          "products, so the colours differ by a few ΔE00 (fidelity table); the area light is one "
+                          "cos θ_Q light per stratum in POV-Ray. Measured at 16 spp: mean 1.28, p99 6.2"},
 }
 with open(os.path.join(root, "cornell_box.json"), "w") as f:
     json.dump(scene, f, indent=1)

@@ -95,25 +95,25 @@ TEST(PovLights, GoniometricUplightFitsAboutTheReversedAxis) {
   EXPECT_LT(f.maxRelError, 1e-4);
 }
 
-TEST(PovLights, AreaLightIsAGridOfLambertianLightletsAtOurStrataCentres) {
+TEST(PovLights, AreaLightIsOneLambertianLightPerStratumCentre) {
   const Scene s = scene(std::string("{") + kCamera + R"(,
     "materials": {"m": {"model": "lambert", "kd": 0.5}},
     "lights": [{"type": "area", "corner": [-1, 3, -1], "edge1": [2, 0, 0], "edge2": [0, 0, 1], "M": 3, "samples": 12}],
     "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m"}]})");
   FidelityTable fid;
   const std::string sdl = povLight(s.lights[0], colorSpace("lin_rec709"), fid);
-  // 12 samples → ⌈√12⌉ = 4 columns × 3 rows; axes (n−1)/n of the edges: 2·3/4, 1·2/3.
-  EXPECT_TRUE(has(sdl, "area_light <1.5, 0, 0>, <0, 0, 0.6666667>, 4, 3")) << sdl;
-  EXPECT_TRUE(has(sdl, "tightness 1")) << sdl;
-  EXPECT_TRUE(has(sdl, "radius 90\n  falloff 90")) << sdl;
-  EXPECT_TRUE(has(sdl, "area_illumination on")) << sdl;
-  EXPECT_TRUE(has(sdl, "jitter")) << sdl;
-  // It emits downwards: edge1 × edge2 = x × z = −y, so point_at lies below the centre.
-  EXPECT_TRUE(has(sdl, "point_at <0, 1.99")) << sdl;
-  // Colour: the RGB of M times A/π, times the inverse-square fade's scale 1/(2·10⁻¹²).
+  // 12 samples → ⌈√12⌉ = 4 columns × 3 rows: 12 lights, the first at the centre of the first
+  // stratum, corner + edge1/8 + edge2/6, lifted 2·10⁻⁴ (10⁻⁴ of the size) along the normal −y.
+  size_t count = 0;
+  for (size_t at = sdl.find("light_source"); at != std::string::npos; at = sdl.find("light_source", at + 1)) ++count;
+  EXPECT_EQ(count, 12u);
+  EXPECT_TRUE(has(sdl, "light_source {\n  <-0.75, 2.9998, -0.8333333>")) << sdl.substr(0, 400);
+  EXPECT_TRUE(has(sdl, "point_at <-0.75, 1.9998, -0.8333333>")) << sdl.substr(0, 400);  // emits downwards
+  EXPECT_TRUE(has(sdl, "radius 90\n  falloff 90\n  tightness 1")) << sdl.substr(0, 400);  // cos θ_Q
+  // Each carries 1/12 of M·A/π (RGB of M) times the inverse-square fade's scale 1/(2·10⁻¹²).
   std::smatch m;
   ASSERT_TRUE(std::regex_search(sdl, m, std::regex(R"(color rgb <([0-9.e+-]+),)")));
-  const double expected = emissionRgb(s.lights[0].intensity, colorSpace("lin_rec709")).x * 2.0 / M_PI;
+  const double expected = emissionRgb(s.lights[0].intensity, colorSpace("lin_rec709")).x * 2.0 / M_PI / 12.0;
   EXPECT_NEAR(std::stod(m[1]) * 2e-12, expected, 1e-6 * expected);
   ASSERT_NE(find(fid, "area (quad)"), nullptr);
 }
