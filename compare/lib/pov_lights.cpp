@@ -13,6 +13,21 @@ using spectral::Vec3;
 using sdl::rgb;
 using sdl::vec;
 
+namespace {
+
+// POV-Ray's spotlight edge (Attenuate_Light): 1 inside `radius`, 0 outside `falloff`, between
+// them cubic_spline(cos falloff, cos radius, cos γ) = s²(3 − 2s).
+double povSpotStep(double radiusDeg, double falloffDeg, double gammaDeg) {
+  const double c = std::cos(gammaDeg * M_PI / 180.0), cr = std::cos(radiusDeg * M_PI / 180.0),
+               cf = std::cos(falloffDeg * M_PI / 180.0);
+  if (c >= cr) return 1.0;
+  if (c < cf || cr <= cf) return 0.0;
+  const double s = (c - cf) / (cr - cf);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+}  // namespace
+
 GoniometricSpotFit fitGoniometricSpot(const spectral::GoniometricTable& t) {
   GoniometricSpotFit f;
   const size_t nv = t.vertical.size(), nh = t.horizontal.size();
@@ -35,18 +50,20 @@ GoniometricSpotFit fitGoniometricSpot(const spectral::GoniometricTable& t) {
   size_t last = p.size();
   while (last > 0 && p[last - 1].second <= 0.0) --last;
   f.coneDeg = std::min(last < p.size() ? p[last].first : 180.0, 90.0);
+  f.innerDeg = last < p.size() && last > 0 ? std::min(p[last - 1].first, f.coneDeg) : f.coneDeg;
   // Least squares through the origin of ln(I/i0) = t·ln(cos γ), over 0 < γ < cone with I > 0.
   double sxy = 0.0, sxx = 0.0;
   for (const auto& [g, value] : p) {
     const double c = std::cos(g * M_PI / 180.0);
-    if (g <= 0.0 || g >= f.coneDeg || value <= 0.0 || f.i0 <= 0.0 || c <= 0.0) continue;
+    if (g <= 0.0 || g > f.innerDeg || g >= f.coneDeg || value <= 0.0 || f.i0 <= 0.0 || c <= 0.0) continue;
     const double x = std::log(c), y = std::log(value / f.i0);
     sxy += x * y;
     sxx += x * x;
   }
   f.tightness = sxx > 0.0 ? std::max(0.0, sxy / sxx) : 0.0;
   for (const auto& [g, value] : p) {
-    const double model = g < f.coneDeg ? f.i0 * std::pow(std::cos(g * M_PI / 180.0), f.tightness) : 0.0;
+    const double model = f.i0 * std::pow(std::max(0.0, std::cos(g * M_PI / 180.0)), f.tightness) *
+                         povSpotStep(f.innerDeg, f.coneDeg, g);
     if (f.i0 > 0.0) f.maxRelError = std::max(f.maxRelError, std::fabs(model - value) / f.i0);
   }
   return f;
@@ -163,11 +180,12 @@ std::string povLight(const spectral::Light& l, const spectral::RgbColorSpace& cs
     const GoniometricSpotFit f = fitGoniometricSpot(*l.goniometric);
     colour *= f.i0;
     const Vec3 axis = f.reversed ? -l.direction.normalized() : l.direction.normalized();
-    spot = spotlightLines(l.position + axis, f.coneDeg, f.coneDeg, f.tightness);
+    spot = spotlightLines(l.position + axis, f.innerDeg, f.coneDeg, f.tightness);
     fid.add(name + " goniometric", Fidelity::Approximate,
-            fmt::format("POV-Ray has no intensity tables: spotlight I(0)·cos^{:.3g}(γ) for γ < {:.3g}°, fitted to the "
+            fmt::format("POV-Ray has no intensity tables: spotlight I(0)·cos^{:.3g}(γ) to {:.3g}° (radius), a smooth step to 0 "
+                        "at {:.3g}° (falloff), fitted to the "
                         "table{}{}; largest deviation {:.2g} of I(0)",
-                        f.tightness, f.coneDeg, f.rotationallySymmetric ? "" : " averaged over C (it is not symmetric)",
+                        f.tightness, f.innerDeg, f.coneDeg, f.rotationallySymmetric ? "" : " averaged over C (it is not symmetric)",
                         f.reversed ? ", γ from the reversed axis (the table lights the far hemisphere)" : "",
                         f.maxRelError));
   }

@@ -19,6 +19,9 @@ std::string povLight(const spectral::Light& light, const spectral::RgbColorSpace
 // its vertical angles, relative to i0.
 struct GoniometricSpotFit {
   double i0 = 0.0, tightness = 0.0, coneDeg = 90.0, maxRelError = 0.0;
+  // The last angle with light before the cone's edge: POV-Ray's spotlight `radius`, whose
+  // smooth step to `falloff` = coneDeg stands for the table's linear fall to its first zero.
+  double innerDeg = 90.0;
   bool rotationallySymmetric = true;
   // The table sends most light into γ > 90° (e.g. a 90–180° uplight): the spotlight points
   // against the table's axis, and γ above is measured from that reversed axis.
