@@ -88,7 +88,7 @@ std::string areaLight(const spectral::Light& l, const spectral::RgbColorSpace& c
   const int nx = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int ny = (n + nx - 1) / nx;
   const bool quad = l.areaShape == spectral::AreaLightShape::Quad;
-  Vec3 normal, t, b;
+  Vec3 normal(0.0f), t(0.0f), b(0.0f);
   double area;
   if (quad) {
     const Vec3 c = l.edge1.cross(l.edge2);
