@@ -21,8 +21,8 @@ std::string findOnPath(const std::string& program) {
   while (start <= p.size()) {
     size_t end = p.find(':', start);
     if (end == std::string::npos) end = p.size();
-    std::string dir = p.substr(start, end - start);
-    if (dir.empty()) dir = ".";
+    // (Not `dir = "."`: g++ 12 warns falsely about that assignment, -Wrestrict, GCC PR 105329.)
+    const std::string dir = end > start ? p.substr(start, end - start) : std::string(".");
     const std::string full = dir + "/" + program;
     struct stat st {};
     if (stat(full.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(full.c_str(), X_OK) == 0) return full;
