@@ -129,9 +129,13 @@ void addTranslateCommand(CLI::App& app) {
       std::string args;
       for (const auto& s : t.renderArgs) args += " " + s;
       if (a->out.empty()) {
+        if (!t.images.empty())
+          throw std::runtime_error(fmt::format("{}: the POV-Ray scene reads {} texture image(s); give -o FILE.pov so that "
+                                               "they can be written next to it", a->scene, t.images.size()));
         std::fputs(t.sdl.c_str(), stdout);
         std::fprintf(stderr, "// povray options:%s\n%s", args.c_str(), t.fidelity.format().c_str());
       } else {
+        writePovImages(t, fs::path(a->out).parent_path().empty() ? fs::path(".") : fs::path(a->out).parent_path());
         writeFileAtomically(a->out, t.sdl);
         std::printf("%s (povray options:%s)\n%s", a->out.c_str(), args.c_str(), t.fidelity.format().c_str());
       }

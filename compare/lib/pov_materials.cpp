@@ -135,7 +135,7 @@ std::string povShadowTwinModifiers() {
 }
 
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
-                const spectral::RgbColorSpace& cs, FidelityTable& fid) {
+                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images) {
   const std::string name = "material '" + m.name + "'";
   const spectral::MaterialOptics& o = m.optics;
   const GlobalAlgorithm algo = scene.render.algorithm;
@@ -309,6 +309,46 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
                                textureBlock(reflectanceRgb(tex->b, cs), c, name, fid), m4);
     fid.add(name + " checker", isFlat(tex->a) && isFlat(tex->b) ? Fidelity::Exact : Fidelity::Approximate,
             "texture checker of two textures, its matrix mapping our (u, v)");
+  } else if (tex && tex->kind == spectral::SurfaceTexture::Kind::Image && c.transmit == 0.0 &&
+             (shape.type == spectral::ShapeType::Quad ||
+              (shape.type == spectral::ShapeType::Mesh && shape.uvs.size() == shape.positions.size() && !shape.box))) {
+    // The texels' lifted spectra as linear RGB under the working white, in an EXR that POV-Ray
+    // maps through the shape's (u, v) (uv_mapping; image row 0 at the top, v up, as ours).
+    const std::string file = fmt::format("texture_{}.exr", images.size());
+    auto it = std::find_if(images.begin(), images.end(), [&](const PovImage& i) { return i.image.source == tex->path + "|" + m.name; });
+    std::string use = file;
+    if (it == images.end()) {
+      PovImage img{file, RgbImage(tex->width, tex->height)};
+      img.image.source = tex->path + "|" + m.name;
+      for (int y = 0; y < tex->height; ++y)
+        for (int x = 0; x < tex->width; ++x) {
+          const Imath::V3d rgbTexel = reflectanceRgb(spectral::Spectrum::sigmoid(tex->texel(x, y)), cs);
+          for (int k = 0; k < 3; ++k) img.image.pixel(x, y)[k] = static_cast<float>(rgbTexel[k]);
+        }
+      images.push_back(std::move(img));
+    } else {
+      use = it->name;
+    }
+    // Ambient and emission are ratios to k_d in POV-Ray; with a texture they hold for its mean.
+    const Imath::V3d mean = reflectanceRgb(m.kd, cs);
+    bool lost = false;
+    const Imath::V3d ambient = ratio(c.ka, mean, lost), emission = ratio(c.emission, mean, lost);
+    std::string finish = fmt::format("ambient {} emission {} diffuse 1 brilliance 1", rgb(ambient), rgb(emission));
+    finish += c.highlight + c.reflection;
+    look.texture = fmt::format(
+        "texture {{\n    uv_mapping\n    pigment {{ image_map {{ exr \"{}\"{} }} scale <{:.7g}, {:.7g}, 1> }}\n"
+        "    finish {{ {} }}\n  }}",
+        use, tex->filter == spectral::SurfaceTexture::Filter::Bilinear ? " interpolate 2" : "", 1.0 / tex->scaleU, 1.0 / tex->scaleV,
+        finish);
+    look.uvMapped = true;
+    fid.add(name + " texel spectra", Fidelity::Approximate,
+            "the lifted texels are smooth spectra: their products with a light other than the working white are not "
+            "RGB products");
+    const bool exactAmbient = m.ka.isZero() && m.emission.isZero();
+    fid.add(name + " k_d image texture", exactAmbient ? Fidelity::Exact : Fidelity::Approximate,
+            fmt::format("image_map of the texels' RGB ({}, uv_mapping, {}){}", use,
+                        tex->filter == spectral::SurfaceTexture::Filter::Bilinear ? "bilinear" : "nearest",
+                        exactAmbient ? "" : "; k_a and emission relative to the texture's mean k_d"));
   } else {
     if (tex) fid.add(name + " k_d texture", Fidelity::Approximate, "no POV-Ray counterpart written: its mean spectrum");
     look.texture = textureBlock(reflectanceRgb(m.kd, cs), c, name, fid);

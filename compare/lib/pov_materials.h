@@ -5,7 +5,10 @@
 #pragma once
 #include <string>
 
+#include <vector>
+
 #include "fidelity.h"
+#include "pov_translate.h"
 #include "spectral/color/rgb_colorspace.h"
 #include "spectral/scene/scene.h"
 
@@ -18,10 +21,12 @@ struct PovLook {
   // pass transparent ones; such an object gets `no_shadow` and an opaque twin that casts the
   // shadow but is neither seen nor reflected (`no_image no_reflection`).
   bool transparent = false;
+  bool uvMapped = false;  // the texture reads the shape's (u, v): it needs uv_vectors
 };
 
+// Image textures become EXR files in `images` (one per material, shared by its shapes).
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
-                const spectral::RgbColorSpace& cs, FidelityTable& fid);
+                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images);
 
 // The texture of the opaque shadow twin (see PovLook::transparent).
 std::string povShadowTwinModifiers();

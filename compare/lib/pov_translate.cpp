@@ -52,7 +52,7 @@ std::string fogBlock(const spectral::Fog& f, const spectral::RgbColorSpace& cs, 
   return fmt::format("fog {{\n  fog_type 1\n  distance {:.7g}\n  color {}\n}}\n", d, sdl::rgbt(emissionRgb(f.color, cs), t));
 }
 
-std::string shapeGeometry(const spectral::Shape& s) {
+std::string shapeGeometry(const spectral::Shape& s, bool uv) {
   if (s.box) {
     // POV-Ray's box with our transform (the same row-vector matrix layout as Imath's).
     const Imath::M44f& m = s.transform;
@@ -68,8 +68,9 @@ std::string shapeGeometry(const spectral::Shape& s) {
     }
     case spectral::ShapeType::Quad: {
       const Vec3 p0 = s.corner, p1 = s.corner + s.edge1, p2 = s.corner + s.edge1 + s.edge2, p3 = s.corner + s.edge2;
-      return fmt::format("mesh2 {{\n  vertex_vectors {{ 4, {}, {}, {}, {} }}\n  face_indices {{ 2, <0, 1, 2>, <0, 2, 3> }}\n",
-                         vec(p0), vec(p1), vec(p2), vec(p3));
+      return fmt::format("mesh2 {{\n  vertex_vectors {{ 4, {}, {}, {}, {} }}\n{}  face_indices {{ 2, <0, 1, 2>, <0, 2, 3> }}\n",
+                         vec(p0), vec(p1), vec(p2), vec(p3),
+                         uv ? "  uv_vectors { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }\n" : "");
     }
     case spectral::ShapeType::Mesh: {
       std::string o = fmt::format("mesh2 {{\n  vertex_vectors {{ {}", s.positions.size());
@@ -78,6 +79,11 @@ std::string shapeGeometry(const spectral::Shape& s) {
       if (!s.normals.empty()) {
         o += fmt::format("  normal_vectors {{ {}", s.normals.size());
         for (const auto& n : s.normals) o += ",\n    " + vec(n);
+        o += "\n  }\n";
+      }
+      if (uv && s.uvs.size() == s.positions.size()) {
+        o += fmt::format("  uv_vectors {{ {}", s.uvs.size());
+        for (const auto& t : s.uvs) o += fmt::format(",\n    <{:.7g}, {:.7g}>", t.x, t.y);
         o += "\n  }\n";
       }
       o += fmt::format("  face_indices {{ {}", s.triangles.size());
@@ -132,8 +138,8 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
 
   for (const auto& s : scene.shapes) {
     const spectral::Material& m = scene.materials.at(static_cast<size_t>(s.material));
-    const PovLook look = povLook(m, s, scene, cs, t.fidelity);
-    const std::string geometry = shapeGeometry(s);
+    const PovLook look = povLook(m, s, scene, cs, t.fidelity, t.images);
+    const std::string geometry = shapeGeometry(s, look.uvMapped);
     o << "// " << s.name << "\n" << geometry << "  " << look.texture << "\n";
     if (!look.interior.empty()) o << "  " << look.interior << "\n";
     if (look.transparent) o << "  no_shadow\n";
@@ -164,6 +170,10 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
   if (scene.render.filter.type != spectral::PixelFilterType::Box || scene.render.filter.radius != 0.5f)
     t.fidelity.add("pixel filter", Fidelity::Approximate, "POV-Ray averages its samples in the pixel (a box filter)");
   return t;
+}
+
+void writePovImages(const PovTranslation& t, const std::filesystem::path& dir) {
+  for (const PovImage& i : t.images) writeRgbImage((dir / i.name).string(), i.image);
 }
 
 }  // namespace spectral::compare

@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
 #include "fidelity.h"
+#include "image_metrics.h"
 #include "spectral/scene/scene.h"
 
 namespace spectral::compare {
@@ -29,13 +32,24 @@ struct PovTranslateOptions {
   std::optional<PovRadiosity> radiosity;  // unset: no radiosity block
 };
 
+// An image the .pov reads (an image texture as linear RGB of its lifted spectra), to be
+// written next to it under `name`.
+struct PovImage {
+  std::string name;
+  RgbImage image;
+};
+
 struct PovTranslation {
   std::string sdl;                      // the .pov text
+  std::vector<PovImage> images;         // files it reads, by name relative to the .pov
   FidelityTable fidelity;               // what maps exactly, approximately, or not at all
   std::vector<std::string> renderArgs;  // size and antialiasing options for the command line
   int width = 0, height = 0;
 };
 
 PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOptions& opt = {});
+
+// Writes the translation's images into `dir` (the .pov's folder). Throws naming the file.
+void writePovImages(const PovTranslation& t, const std::filesystem::path& dir);
 
 }  // namespace spectral::compare

@@ -110,6 +110,7 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   const PovTranslation pov = translateToPov(scene, po);
   const fs::path povFile = work / "scene.pov";
   writeFileAtomically(povFile, pov.sdl);
+  writePovImages(pov, work);
   std::vector<std::string> argv{opt.povray, "-D", "-V", "+FE", "+Opov.exr", "+Iscene.pov"};
   argv.insert(argv.end(), pov.renderArgs.begin(), pov.renderArgs.end());
   if (opt.threads > 0) argv.push_back(fmt::format("+WT{}", opt.threads));

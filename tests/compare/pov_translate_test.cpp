@@ -198,6 +198,24 @@ TEST(PovTranslate, RadiosityGoesIntoGlobalSettingsOnlyWhenAsked) {
   fs::remove_all(work);
 }
 
+TEST(PovTranslate, ImageTexturesBecomeUvMappedImageMapsOfTheLiftedTexels) {
+  const Scene s = loadScene(std::string(SPECTRAL_SOURCE_DIR) + "/refscenes/texture.json");
+  const PovTranslation t = translateToPov(s);
+  ASSERT_EQ(t.images.size(), 2u);  // one per material
+  EXPECT_EQ(t.images[0].image.width, 8);
+  EXPECT_EQ(t.images[0].image.height, 8);
+  EXPECT_TRUE(has(t.sdl, "uv_vectors { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }")) << t.sdl;
+  EXPECT_TRUE(has(t.sdl, "image_map { exr \"texture_0.exr\" }")) << t.sdl;                // nearest
+  EXPECT_TRUE(has(t.sdl, "image_map { exr \"texture_1.exr\" interpolate 2 } scale <0.3333333, 0.3333333, 1>"))
+      << t.sdl;  // bilinear, 3 copies per unit
+  // Texel (0, 0) is the image's top-left: the red corner of the gradient, stored as 8-bit
+  // 230, 26, 26, sRGB-decoded to 0.7913, 0.0103, 0.0103 and lifted (round trip within 1e-3).
+  const float* px = t.images[0].image.pixel(0, 0);
+  EXPECT_NEAR(px[0], 0.7913, 2e-3);
+  EXPECT_NEAR(px[1], 0.0103, 2e-3);
+  EXPECT_NEAR(px[2], 0.0103, 2e-3);
+}
+
 TEST(PovTranslate, FidelityTableListsARepeatedStatementOnce) {
   FidelityTable t;
   t.add("a", Fidelity::Exact, "x");
@@ -232,6 +250,7 @@ TEST(PovTranslate, EveryReferenceSceneParsesAndRendersInPovRay) {
     const Scene s = loadScene(e.path().string());
     const PovTranslation t = translateToPov(s, {});
     { std::ofstream(work / "scene.pov") << t.sdl; }
+    writePovImages(t, work);
     fs::remove(work / "out.exr");
     const ProcessResult r = runProcess({"povray", "-D", "-V", "+FE", "+Oout.exr", "+Iscene.pov", "+W24", "+H18", "-A"},
                                        work.string(), 120);
