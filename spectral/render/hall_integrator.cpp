@@ -80,17 +80,16 @@ SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, c
   using Arrival = typename RecursiveTracer<N>::Arrival;
   using Branch = typename RecursiveTracer<N>::Branch;
   using Refraction = typename RecursiveTracer<N>::Refraction;
-  const auto s = this->interfaceAt(ray, hit, b);
+  const auto sh = this->beginShading(ray, hit, b, counters);
+  const auto& s = sh.s;
+  const SurfaceCoefficients<N>& c = sh.c;
   const Material& mat = *s.mat;
   const MaterialOptics& o = mat.optics;
-  ++counters.shadingPoints;
-  counters.shadedWavelengths += N;
-  const SurfaceCoefficients<N> c = this->coefficientsAt(hit, mat, b.wl);
   const bool transmits = o.transmits();
   const SampledSpectrum<N> kt = transmits ? o.kt.sample(b.wl) : SampledSpectrum<N>(0.0f);
   const SampledSpectrum<N> coef = o.hallTransmission == HallTransmissionCoefficient::Kt ? kt : c.ks;
 
-  SampledSpectrum<N> L = c.emission + ambient(c.ka, this->lights_.ambientLight(this->scene_, b.wl));
+  SampledSpectrum<N> L = sh.L;
   L += this->directLight(s, false, b.wl, sampler, counters, HallTerm<N>{c, s.nView, s.nFar, mat, b.wl});
   if (transmits && !coef.isZero())
     L += this->directLight(s, true, b.wl, sampler, counters, HallTransmittedTerm<N>{coef, c.m, s.nView, s.nFar});

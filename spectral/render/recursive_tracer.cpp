@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../models/ambient.h"
 #include "../models/beer.h"
 #include "../models/fog.h"
 #include "../models/refraction.h"
@@ -281,6 +282,17 @@ std::vector<typename RecursiveTracer<N>::ChainVertex> RecursiveTracer<N>::transm
     chain.push_back(cv);
   }
   return chain;
+}
+
+template <int N>
+typename RecursiveTracer<N>::Shading RecursiveTracer<N>::beginShading(const Ray& ray, const Hit& hit, const Branch& b,
+                                                                      RayCounters& counters) const {
+  Shading sh{interfaceAt(ray, hit, b), {}, SampledSpectrum<N>(0.0f)};
+  ++counters.shadingPoints;
+  counters.shadedWavelengths += N;
+  sh.c = coefficientsAt(hit, *sh.s.mat, b.wl);
+  sh.L = sh.c.emission + ambient(sh.c.ka, lights_.ambientLight(scene_, b.wl));
+  return sh;
 }
 
 template class RecursiveTracer<1>;

@@ -165,6 +165,15 @@ class RecursiveTracer : public Integrator<N> {
   // The material's coefficients at the hit (textured k_a, k_d looked up at its (u, v)).
   SurfaceCoefficients<N> coefficientsAt(const Hit& hit, const Material& m, const SampledWavelengths<N>& wl) const;
 
+  // What a global model does first at a hit: the interface, the material's coefficients there
+  // (the shading point counted), and the radiance every model starts from, emission + k_a·E_a.
+  struct Shading {
+    Interface s;
+    SurfaceCoefficients<N> c;
+    SampledSpectrum<N> L;
+  };
+  Shading beginShading(const Ray& ray, const Hit& hit, const Branch& b, RayCounters& counters) const;
+
   // Transparency without refraction (transparency.h) for a material whose mode is not None:
   // I_1 the surface's own radiance, I_2 traced along the ray continued straight through the
   // surface (same media: such a material has no interior), with weight k_t.

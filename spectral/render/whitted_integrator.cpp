@@ -30,14 +30,12 @@ SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit
   using Arrival = typename RecursiveTracer<N>::Arrival;
   using Branch = typename RecursiveTracer<N>::Branch;
   using Refraction = typename RecursiveTracer<N>::Refraction;
-  const auto s = this->interfaceAt(ray, hit, b);
-  const Material& mat = *s.mat;
-  const MaterialOptics& o = mat.optics;
-  ++counters.shadingPoints;
-  counters.shadedWavelengths += N;
-  const SurfaceCoefficients<N> c = this->coefficientsAt(hit, mat, b.wl);
+  const auto sh = this->beginShading(ray, hit, b, counters);
+  const auto& s = sh.s;
+  const SurfaceCoefficients<N>& c = sh.c;
+  const MaterialOptics& o = s.mat->optics;
 
-  SampledSpectrum<N> L = c.emission + ambient(c.ka, this->lights_.ambientLight(this->scene_, b.wl));
+  SampledSpectrum<N> L = sh.L;
   L += this->directLight(s, false, b.wl, sampler, counters, WhittedTerm<N>{c});
 
   const bool transmits = o.transmits();
