@@ -45,6 +45,11 @@ double microfacetExponent(const spectral::Material& m) {
 
 double luminance(const Imath::V3d& c, const spectral::RgbColorSpace& cs) { return cs.toXyz(c).y; }
 
+// F(0) as RGB under the working white (and its luminance: the amount of a POV-Ray highlight).
+Imath::V3d normalFresnelRgb(const spectral::Material& m, const spectral::RgbColorSpace& cs) {
+  return reflectanceRgb(normalFresnel(m), cs);
+}
+
 // Per-channel a / b, 0 where b is 0; `lost` is set when a > 0 there.
 Imath::V3d ratio(const Imath::V3d& a, const Imath::V3d& b, bool& lost) {
   Imath::V3d r(0.0);
@@ -68,25 +73,36 @@ struct Common {
   Imath::V3d ka, emission;    // RGB
 };
 
-// texture { pigment { rgbt } finish { … } } for a diffuse reflectance kd (the rest in c).
-std::string textureBlock(const Imath::V3d& kd, const Common& c, const std::string& name, FidelityTable& fid) {
-  // POV-Ray: pigment·(ambient·ambient_light + emission + diffuse·Σ…)·opacity; the pigment
-  // carries k_d/opacity so that the products are k_d·… (or k_d, keeping (1 − k_t)·… for
-  // interpolated transparency), and ambient, emission become ratios to k_d.
-  Imath::V3d base = kd;
+// POV-Ray: pigment·(ambient·ambient_light + emission + diffuse·Σ…)·opacity. The finish for a
+// diffuse reflectance kd, with ambient and emission as ratios to the colour the pigment carries
+// (`base`: k_d, or k_a / the emission where k_d is zero).
+struct Finish {
+  std::string sdl;
+  Imath::V3d base;
+};
+Finish finishFor(const Imath::V3d& kd, const Common& c, const std::string& name, FidelityTable& fid) {
+  Finish f{"", kd};
   double diffuse = 1.0;
   if (allZero(kd)) {
     diffuse = 0.0;
-    base = !allZero(c.ka) ? c.ka : !allZero(c.emission) ? c.emission : Imath::V3d(0.0);
+    f.base = !allZero(c.ka) ? c.ka : !allZero(c.emission) ? c.emission : Imath::V3d(0.0);
   }
   bool lost = false;
-  const Imath::V3d ambient = ratio(c.ka, base, lost), emission = ratio(c.emission, base, lost);
+  const Imath::V3d ambient = ratio(c.ka, f.base, lost), emission = ratio(c.emission, f.base, lost);
   if (lost) fid.add(name + " ambient/emission", Fidelity::Approximate, "k_a or emission > 0 in a channel where k_d = 0");
-  const Imath::V3d pigment = c.keepOpacity ? base : base / c.attenuation;
-  std::string finish = fmt::format("ambient {} emission {} diffuse {:.7g} brilliance 1", rgb(ambient), rgb(emission), diffuse);
-  finish += c.highlight + c.reflection;
+  f.sdl = fmt::format("ambient {} emission {} diffuse {:.7g} brilliance 1", rgb(ambient), rgb(emission), diffuse) +
+          c.highlight + c.reflection;
+  return f;
+}
+
+// texture { pigment { rgbt } finish { … } } for a diffuse reflectance kd (the rest in c): the
+// pigment carries k_d/opacity so that the products are k_d·… (or k_d, keeping (1 − k_t)·… for
+// interpolated transparency).
+std::string textureBlock(const Imath::V3d& kd, const Common& c, const std::string& name, FidelityTable& fid) {
+  const Finish f = finishFor(kd, c, name, fid);
+  const Imath::V3d pigment = c.keepOpacity ? f.base : f.base / c.attenuation;
   return fmt::format("texture {{\n    pigment {{ color {} }}\n    finish {{ {} }}\n  }}", sdl::rgbt(pigment, c.transmit),
-                     finish);
+                     f.sdl);
 }
 
 // The highlight of the local model at the first hit (local algorithm).
@@ -101,7 +117,7 @@ std::string localHighlight(const spectral::Material& m, double ks, const spectra
       fid.add(name + " model", Fidelity::Exact, "Blinn-Phong (N·H)^m: specular k_s, roughness 1/m");
       return fmt::format(" specular {:.7g} roughness {:.7g}", ks, 1.0 / m.m);
     case LocalModel::Blinn: {
-      const double f0 = m.hasIor ? luminance(reflectanceRgb(normalFresnel(m), cs), cs) : 0.0;
+      const double f0 = m.hasIor ? luminance(normalFresnelRgb(m, cs), cs) : 0.0;
       const double e = microfacetExponent(m);
       fid.add(name + " model", Fidelity::Approximate,
               fmt::format("Torrance–Sparrow D·G·F/(N·A) has no POV-Ray form: specular k_s·F(0) = {:.4g}, (N·H)^{:.4g} "
@@ -200,10 +216,11 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
       c.reflection = fmt::format(" reflection {{ {} }}", rgb(ksRgb * highlightScale));
       fid.add(name + " Whitted", Fidelity::Exact, "highlight k_s·(H·N)^m: specular, roughness 1/m; k_s·L_reflekt: reflection k_s");
     } else {
-      const double f0 = luminance(reflectanceRgb(normalFresnel(m), cs), cs);
+      const Imath::V3d f0Rgb = normalFresnelRgb(m, cs);
+      const double f0 = luminance(f0Rgb, cs);
       c.highlight = fmt::format(" specular {:.7g} roughness {:.7g}", ks * f0 * highlightScale, 1.0 / m.m);
       if (m.ior.isConductor()) {
-        c.reflection = fmt::format(" reflection {{ {} }}", rgb(ksRgb * reflectanceRgb(normalFresnel(m), cs) * highlightScale));
+        c.reflection = fmt::format(" reflection {{ {} }}", rgb(ksRgb * f0Rgb * highlightScale));
         fid.add(name + " Hall reflection", Fidelity::Approximate,
                 "conductor: POV-Ray's fresnel is dielectric; reflection k_s·R_f(0) at every angle");
       } else {
@@ -251,8 +268,7 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
                 "POV-Ray adds the totally reflected light unweighted; Whitted and Hall weight it by T");
     }
     // e^(−a·l)·F^l = e^(−(a − ln F)·l) along segments inside (Hall's F_r = F_t only).
-    spectral::Spectrum absorb = o.absorption;
-    bool haveMedium = refracts && (o.hasAbsorption() || (algo == GlobalAlgorithm::Hall && o.hasFilters()));
+    const bool haveMedium = refracts && (o.hasAbsorption() || (algo == GlobalAlgorithm::Hall && o.hasFilters()));
     if (haveMedium) {
       std::vector<float> l, v;
       for (float x = spectral::kLambdaMin; x <= spectral::kLambdaMax; x += 5.0f) {
@@ -314,32 +330,26 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
               (shape.type == spectral::ShapeType::Mesh && shape.uvs.size() == shape.positions.size() && !shape.box))) {
     // The texels' lifted spectra as linear RGB under the working white, in an EXR that POV-Ray
     // maps through the shape's (u, v) (uv_mapping; image row 0 at the top, v up, as ours).
-    const std::string file = fmt::format("texture_{}.exr", images.size());
-    auto it = std::find_if(images.begin(), images.end(), [&](const PovImage& i) { return i.image.source == tex->path + "|" + m.name; });
-    std::string use = file;
+    // One file per material, shared by its shapes.
+    auto it = std::find_if(images.begin(), images.end(), [&](const PovImage& i) { return i.material == m.name; });
     if (it == images.end()) {
-      PovImage img{file, RgbImage(tex->width, tex->height)};
-      img.image.source = tex->path + "|" + m.name;
+      PovImage img{fmt::format("texture_{}.exr", images.size()), m.name, RgbImage(tex->width, tex->height)};
       for (int y = 0; y < tex->height; ++y)
         for (int x = 0; x < tex->width; ++x) {
           const Imath::V3d rgbTexel = reflectanceRgb(spectral::Spectrum::sigmoid(tex->texel(x, y)), cs);
           for (int k = 0; k < 3; ++k) img.image.pixel(x, y)[k] = static_cast<float>(rgbTexel[k]);
         }
       images.push_back(std::move(img));
-    } else {
-      use = it->name;
+      it = images.end() - 1;
     }
+    const std::string& use = it->name;
     // Ambient and emission are ratios to k_d in POV-Ray; with a texture they hold for its mean.
-    const Imath::V3d mean = reflectanceRgb(m.kd, cs);
-    bool lost = false;
-    const Imath::V3d ambient = ratio(c.ka, mean, lost), emission = ratio(c.emission, mean, lost);
-    std::string finish = fmt::format("ambient {} emission {} diffuse 1 brilliance 1", rgb(ambient), rgb(emission));
-    finish += c.highlight + c.reflection;
+    const Finish finish = finishFor(reflectanceRgb(m.kd, cs), c, name, fid);
     look.texture = fmt::format(
         "texture {{\n    uv_mapping\n    pigment {{ image_map {{ exr \"{}\"{} }} scale <{:.7g}, {:.7g}, 1> }}\n"
         "    finish {{ {} }}\n  }}",
         use, tex->filter == spectral::SurfaceTexture::Filter::Bilinear ? " interpolate 2" : "", 1.0 / tex->scaleU, 1.0 / tex->scaleV,
-        finish);
+        finish.sdl);
     look.uvMapped = true;
     fid.add(name + " texel spectra", Fidelity::Approximate,
             "the lifted texels are smooth spectra: their products with a light other than the working white are not "

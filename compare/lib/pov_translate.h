@@ -35,7 +35,8 @@ struct PovTranslateOptions {
 // An image the .pov reads (an image texture as linear RGB of its lifted spectra), to be
 // written next to it under `name`.
 struct PovImage {
-  std::string name;
+  std::string name;      // file name
+  std::string material;  // the material whose texture it holds
   RgbImage image;
 };
 
