@@ -17,9 +17,10 @@
 namespace spectral::compare {
 namespace fs = std::filesystem;
 
-Agreement agreementFromSceneJson(const std::string& compareJson, const std::string& scenePath) {
-  Agreement a;
-  if (compareJson.empty()) return a;
+CompareBlock readCompareBlock(const std::string& compareJson, const std::string& scenePath) {
+  CompareBlock cb;
+  Agreement& a = cb.agreement;
+  if (compareJson.empty()) return cb;
   const auto j = nlohmann::json::parse(compareJson);
   const std::vector<std::string> keys{"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e",
                                       "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp", "block", "jitter"};
@@ -43,7 +44,15 @@ Agreement agreementFromSceneJson(const std::string& compareJson, const std::stri
   a.minSsim = num("min_ssim");
   a.minPsnr = num("min_psnr");
   if (j.contains("reason")) a.reason = j["reason"].get<std::string>();
-  return a;
+  if (j.contains("spp")) cb.spp = j["spp"].get<int>();
+  if (j.contains("jitter")) cb.jitter = j["jitter"].get<bool>();
+  if (j.contains("block")) {
+    const double b = j["block"].get<double>();
+    if (!(b >= 1 && b <= 64 && b == static_cast<int>(b)))
+      throw std::runtime_error(fmt::format("{}: at /compare/block: expected an integer from 1 to 64, got {}", scenePath, b));
+    cb.block = static_cast<int>(b);
+  }
+  return cb;
 }
 
 namespace {
@@ -61,21 +70,10 @@ RgbImage toRgbImage(const ImageBuffer& buf) {
 SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOptions& opt) {
   const Scene scene = loadScene(scenePath.string());
   const std::string stem = scenePath.stem().string();
-  const Agreement agreement = agreementFromSceneJson(scene.compareJson, scenePath.string());
-  int spp = opt.spp, block = 1;
-  bool jitter = opt.jitter;
-  if (!scene.compareJson.empty()) {
-    const auto j = nlohmann::json::parse(scene.compareJson);
-    if (spp <= 0 && j.contains("spp")) spp = j["spp"].get<int>();
-    if (j.contains("jitter") && !opt.jitter) jitter = j["jitter"].get<bool>();
-    if (j.contains("block")) {
-      const double b = j["block"].get<double>();
-      if (!(b >= 1 && b <= 64 && b == static_cast<int>(b)))
-        throw std::runtime_error(fmt::format("{}: at /compare/block: expected an integer from 1 to 64, got {}",
-                                             scenePath.string(), b));
-      block = static_cast<int>(b);
-    }
-  }
+  const CompareBlock cb = readCompareBlock(scene.compareJson, scenePath.string());
+  const Agreement& agreement = cb.agreement;
+  const int spp = opt.spp > 0 ? opt.spp : cb.spp, block = cb.block;
+  bool jitter = opt.jitter || cb.jitter.value_or(false);
   fs::create_directories(opt.outDir);
   const fs::path work = opt.outDir / (stem + ".files");
   fs::create_directories(work);

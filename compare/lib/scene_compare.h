@@ -1,6 +1,7 @@
 // One scene compared end to end: our spectral render, the generated POV-Ray scene rendered by
 // POV-Ray, the per-pixel error, and the report page. `compare run` and `compare suite` use it.
 #pragma once
+#include <optional>
 #include "fidelity.h"
 #include <filesystem>
 #include <string>
@@ -32,7 +33,14 @@ struct SceneCompareResult {
 // Throws std::runtime_error (scene errors, POV-Ray failures) with a message naming the scene.
 SceneCompareResult compareScene(const std::filesystem::path& scenePath, const SceneCompareOptions& options);
 
-// The scene's "compare" block → agreement limits (unset block: none, the row is "unchecked").
-Agreement agreementFromSceneJson(const std::string& compareJson, const std::string& scenePath);
+// The scene's "compare" block (refscenes/README.md): agreement limits (unset block: none, the
+// row is "unchecked"), samples per pixel, the block size of block means, and jitter.
+struct CompareBlock {
+  Agreement agreement;
+  int spp = 0;                // 0: not given
+  int block = 1;              // compare means of block × block pixels
+  std::optional<bool> jitter;  // not given: the options' choice
+};
+CompareBlock readCompareBlock(const std::string& compareJson, const std::string& scenePath);
 
 }  // namespace spectral::compare
