@@ -97,7 +97,7 @@ void Film::merge(const Film& other) {
 
 namespace spectral {
 
-Imath::V3d Film::xyzIntegral(const Spectrum& s) const {
+Imath::V3d CmfLookup::integral(const Spectrum& s) const {
   // The trapezoid rule on a 0.05 nm grid: both the CMF look-up and every Spectrum form are
   // piecewise linear (or smooth) at 1 nm or coarser, so this is exact to ~1e-7 relative.
   constexpr int kSteps = static_cast<int>(kLambdaRange * 20.0f);
@@ -105,7 +105,7 @@ Imath::V3d Film::xyzIntegral(const Spectrum& s) const {
   Imath::V3d sum(0.0);
   for (int i = 0; i <= kSteps; ++i) {
     const float l = kLambdaMin + static_cast<float>(i * h);
-    const Imath::V3f c = cmf_(std::min(l, kLambdaMax)) * s(l);
+    const Imath::V3f c = (*this)(std::min(l, kLambdaMax)) * s(l);
     const double w = (i == 0 || i == kSteps) ? 0.5 : 1.0;
     sum += Imath::V3d(c.x, c.y, c.z) * w;
   }

@@ -25,6 +25,9 @@ struct FilmOptions {
 class CmfLookup {
  public:
   explicit CmfLookup(Observer o);
+  // ∫ S(λ)·cmf(λ) dλ over 360–830 nm: what the film's estimate of a radiance L·S(λ) converges
+  // to, per unit of L (trapezoid rule at 0.05 nm on the 1 nm tables).
+  Imath::V3d integral(const Spectrum& s) const;
   // x̄, ȳ, z̄ / ∫ȳ at lambda (linear interpolation in the 1 nm table); 0 outside 360–830 nm.
   Imath::V3f operator()(float lambda) const {
     const float f = lambda - kLambdaMin;
@@ -103,10 +106,6 @@ class Film {
     xyz_[p] += Imath::V3d(xyz.x, xyz.y, xyz.z);
     weight_[p] += weight;
   }
-
-  // ∫ S(λ)·cmf(λ) dλ over 360–830 nm with this film's observer: what addSample's estimate of a
-  // radiance L·S(λ) converges to, per unit of L (trapezoid rule at 0.05 nm on the 1 nm tables).
-  Imath::V3d xyzIntegral(const Spectrum& s) const;
 
   // Normalised XYZ of a pixel (sum / weight sum), Y = 1 for unit radiance.
   Imath::V3d pixelXyz(int x, int y) const;

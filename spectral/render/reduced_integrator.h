@@ -24,7 +24,7 @@ class ReducedIntegrator : public Integrator<N> {
   }
 
   // The radiance L₁ of the reduced scene along the ray: the whole sample is L₁·S(λ). The
-  // renderer gives the film its exact colour L₁·∫S·cmf dλ (Film::xyzIntegral), so a separable
+  // renderer gives the film its exact colour L₁·∫S·cmf dλ (CmfLookup::integral), so a separable
   // scene has no colour noise from the wavelength sampling.
   float L1(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler, RayCounters& counters) const {
     SampledWavelengths<1> w1;

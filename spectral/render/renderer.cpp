@@ -121,6 +121,14 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
     case 8: integrator8_ = makeIntegrator<8>(scene_, *geometry_, opt_.skip); break;
     case 16: integrator16_ = makeIntegrator<16>(scene_, *geometry_, opt_.skip); break;
   }
+  const Spectrum* shape = nullptr;
+  if (auto* r = dynamic_cast<const ReducedIntegrator<4>*>(integrator4_.get())) shape = &r->shape();
+  if (auto* r = dynamic_cast<const ReducedIntegrator<8>*>(integrator8_.get())) shape = &r->shape();
+  if (auto* r = dynamic_cast<const ReducedIntegrator<16>*>(integrator16_.get())) shape = &r->shape();
+  if (shape) {
+    const Imath::V3d xyz = CmfLookup(opt_.observer).integral(*shape);
+    separableXyz_ = Imath::V3f(static_cast<float>(xyz.x), static_cast<float>(xyz.y), static_cast<float>(xyz.z));
+  }
 }
 
 template <>
@@ -208,9 +216,8 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
   const auto spp = static_cast<std::uint64_t>(opt_.spp);
   // A spectrally separable scene (the wavelength skip): every sample is L₁·S(λ), and the film
   // gets its exact colour L₁·∫S·cmf dλ; the spectral bins still take the sampled values.
-  const auto* reduced = dynamic_cast<const ReducedIntegrator<N>*>(&integrator);
-  const Imath::V3d shapeXyz = reduced ? film.xyzIntegral(reduced->shape()) : Imath::V3d(0.0);
-  const Imath::V3f shapeXyzF(static_cast<float>(shapeXyz.x), static_cast<float>(shapeXyz.y), static_cast<float>(shapeXyz.z));
+  const auto* reduced = separableXyz_ ? dynamic_cast<const ReducedIntegrator<N>*>(&integrator) : nullptr;
+  const bool bins = film.options().spectralBins > 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       // Which stratum the first sample takes: a pure hash of the pixel, as everything else.
@@ -241,8 +248,8 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
         Film::Prepared<N> prep;
         if (reduced) {
           const float L1 = reduced->L1(ray, w, sampler, counters);
-          prep = film.prepare(reduced->shape().sample(w) * L1, w);
-          prep.xyz = shapeXyzF * L1;
+          if (bins) prep = film.prepare(reduced->shape().sample(w) * L1, w);  // the bins take the samples
+          prep.xyz = *separableXyz_ * L1;
         } else {
           prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);
         }

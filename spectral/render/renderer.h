@@ -3,6 +3,7 @@
 // Deterministic: pixel (x, y), sample s draws only from Sampler(seed, x, y, s), and each pixel
 // is written by one task, so the same options give the same image whatever the thread count.
 #pragma once
+#include <optional>
 #include <cstdint>
 #include <memory>
 
@@ -94,6 +95,9 @@ class Renderer {
   std::unique_ptr<Integrator<4>> integrator4_;
   std::unique_ptr<Integrator<8>> integrator8_;
   std::unique_ptr<Integrator<16>> integrator16_;
+  // A spectrally separable scene (ReducedIntegrator): ∫S·cmf dλ of its emission shape S, the
+  // exact colour of a sample per unit of its radiance L₁; computed once.
+  std::optional<Imath::V3f> separableXyz_;
   RenderStats stats_;
 };
 

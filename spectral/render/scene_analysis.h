@@ -16,7 +16,7 @@
 //    λ-independent weights, so L(λ) = L₁·S(λ) with L₁ the radiance of the scene in which each
 //    emitted spectrum is replaced by its constant c. A spectrum counts as constant (or as c·S)
 //    when its values at every nanometre of 360–830 nm agree with that to 1e-6 of its peak.
-//    The film then takes each sample's exact colour L₁·∫S·cmf dλ (Film::xyzIntegral) instead
+//    The film then takes each sample's exact colour L₁·∫S·cmf dλ (CmfLookup::integral) instead
 //    of the N-wavelength estimate, so a separable scene has no colour noise at all.
 //    Scenes with smooth but non-constant reflectances keep all N wavelengths: no approximate
 //    reduction (e.g. by a bound on total variation) is made, as it would bias the colour.
