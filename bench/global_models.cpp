@@ -17,18 +17,15 @@
 //                    time_ratio the same for the time; equal_noise_cost = time_ratio ×
 //                    noise_ratio²: the work for the same noise
 #include <benchmark/benchmark.h>
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
-#include <map>
 #include <vector>
 
+#include "bench_util.h"
 #include "spectral/color/ior_catalog.h"
-#include "spectral/render/camera.h"
-#include "spectral/render/embree_scene.h"
 #include "spectral/render/renderer.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -37,76 +34,31 @@ namespace {
 Scene benchScene(GlobalAlgorithm algo, bool dispersive, bool withGlass = true, DispersionMode mode = DispersionMode::Split) {
   Scene s;
   s.path = "bench-global";
-  s.camera.position = {0, 1.2f, -5};
-  s.camera.lookAt = {0, 0.8f, 0};
-  s.camera.width = 160;
-  s.camera.height = 120;
+  s.camera = build::camera({0, 1.2f, -5}, {0, 0.8f, 0}, 160, 120);
   s.render.algorithm = algo;
   s.render.maxDepth = 5;
   s.render.dispersion = mode;
-  Material glass;
-  glass.name = "glass";
-  glass.model = LocalModel::Phong;
-  glass.ks = Spectrum::constant(algo == GlobalAlgorithm::Hall ? 1.0f : 0.1f);
-  glass.m = 80;
+  Material glass = build::phong(Spectrum::constant(0.0f), Spectrum::constant(algo == GlobalAlgorithm::Hall ? 1.0f : 0.1f), 80,
+                                "glass");
   glass.ior = dispersive ? namedIor("N-BK7") : Ior::constant(1.5168);
   glass.hasIor = true;
   glass.optics.setKt(Spectrum::constant(withGlass ? 0.9f : 0.0f));
   glass.optics.absorption = Spectrum::table({360, 830}, {0.05f, 0.2f});
-  Material mirror;
-  mirror.name = "mirror";
-  mirror.model = LocalModel::Phong;
-  mirror.kd = Spectrum::table({360, 500, 700, 830}, {0.1f, 0.5f, 0.2f, 0.3f});
+  Material mirror = build::phong(Spectrum::table({360, 500, 700, 830}, {0.1f, 0.5f, 0.2f, 0.3f}), Spectrum::constant(0.5f), 30,
+                                 "mirror");
   mirror.ka = mirror.kd;
-  mirror.ks = Spectrum::constant(0.5f);
-  mirror.m = 30;
   mirror.ior = Ior::constant(1.7);
   mirror.hasIor = true;
-  Material floor;
-  floor.name = "floor";
-  floor.model = LocalModel::Lambert;
-  floor.kd = Spectrum::constant(0.6f);
+  Material floor = build::lambert(Spectrum::constant(0.6f), "floor");
   floor.ka = Spectrum::constant(0.6f);
   s.materials = {glass, mirror, floor};
-  Shape a;
-  a.type = ShapeType::Sphere;
-  a.center = {-0.9f, 1, 0};
-  a.radius = 0.9f;
-  a.material = 0;
-  Shape b = a;
-  b.center = {1.0f, 0.8f, 0.6f};
-  b.radius = 0.8f;
-  b.material = 1;
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.normal = {0, 1, 0};
-  pl.material = 2;
-  s.shapes = {a, b, pl};
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.05f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {2, 4, -3};
-  pt.intensity = Spectrum::blackbody(4000).scaled(1.0f / 200.0f);
-  s.lights = {amb, pt};
+  s.shapes = {build::sphere({-0.9f, 1, 0}, 0.9f, 0), build::sphere({1.0f, 0.8f, 0.6f}, 0.8f, 1), build::plane({0, 0, 0}, {0, 1, 0}, 2)};
+  s.lights = {build::ambientLight(Spectrum::constant(0.05f)),
+              build::pointLight({2, 4, -3}, Spectrum::blackbody(4000).scaled(1.0f / 200.0f))};
   return s;
 }
 
-RenderOptions options(int n) {
-  RenderOptions o;
-  o.wavelengths = n;
-  o.spp = 1;
-  o.pixelSampling = PixelSampling::Center;
-  o.progress = false;
-  return o;
-}
-
-double threadSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::primaryOptions;
 
 long totalRays(const RayCounters& c) { return static_cast<long>(c.camera + c.shadow + c.secondary); }
 
@@ -116,51 +68,16 @@ double imageSeconds(const Scene& s, const RenderOptions& o) {
   Film film = r.makeFilm();
   double best = 1e30;
   for (int rep = 0; rep < 3; ++rep) {
-    const double t0 = threadSeconds();
-    benchmark::DoNotOptimize(r.renderRegion(film, 0, 0, film.width(), film.height()));
-    best = std::min(best, threadSeconds() - t0);
+    double t = 0;
+    benchmark::DoNotOptimize(bench::renderImage(r, film, t));
+    best = std::min(best, t);
   }
   return best;
 }
 
 // Raw rtcIntersect1 seconds per ray over the scene's camera rays (best of 20 passes).
 double rawSecondsPerRay() {
-  static const double v = [] {
-    const Scene s = benchScene(GlobalAlgorithm::Whitted, true);
-    const Renderer r(s, options(4));
-    std::vector<Ray> rays;
-    for (int y = 0; y < r.camera().height(); ++y)
-      for (int x = 0; x < r.camera().width(); ++x) rays.push_back(r.camera().generateRay(x + 0.5f, y + 0.5f));
-    double best = 1e30;
-    for (int rep = 0; rep < 20; ++rep) {
-      const double t0 = threadSeconds();
-      unsigned hits = 0;
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      for (const Ray& ray : rays) {
-        RTCRayHit rh;
-        rh.ray.org_x = ray.origin.x;
-        rh.ray.org_y = ray.origin.y;
-        rh.ray.org_z = ray.origin.z;
-        rh.ray.tnear = ray.tmin;
-        rh.ray.dir_x = ray.dir.x;
-        rh.ray.dir_y = ray.dir.y;
-        rh.ray.dir_z = ray.dir.z;
-        rh.ray.time = 0;
-        rh.ray.tfar = ray.tmax;
-        rh.ray.mask = ~0u;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(r.geometry().handle(), &ctx, &rh);
-        hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-      }
-      benchmark::DoNotOptimize(hits);
-      best = std::min(best, threadSeconds() - t0);
-    }
-    return best / static_cast<double>(rays.size());
-  }();
+  static const double v = bench::rawSecondsPerRay(Renderer(benchScene(GlobalAlgorithm::Whitted, true), primaryOptions(4)), 20);
   return v;
 }
 
@@ -170,11 +87,7 @@ void timeConfiguration(benchmark::State& state, const Scene& s, const RenderOpti
   Film film = r.makeFilm();
   double seconds = 0;
   RayCounters rc;
-  for (auto _ : state) {
-    const double t0 = threadSeconds();
-    rc = r.renderRegion(film, 0, 0, film.width(), film.height());
-    seconds += threadSeconds() - t0;
-  }
+  for (auto _ : state) rc = bench::renderImage(r, film, seconds);
   const double perImage = seconds / static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations() * totalRays(rc));
   state.counters["rays_per_second"] = static_cast<double>(totalRays(rc)) / perImage;
@@ -191,7 +104,7 @@ void BM_GlobalModel(benchmark::State& state) {
   const GlobalAlgorithm algo = kAlgos[state.range(0)];
   state.SetLabel(globalAlgorithmName(algo));
   const Scene s = benchScene(algo, true);
-  timeConfiguration(state, s, options(static_cast<int>(state.range(1))));
+  timeConfiguration(state, s, primaryOptions(static_cast<int>(state.range(1))));
 }
 BENCHMARK(BM_GlobalModel)->ArgsProduct({{0, 1, 2}, {4, 8, 16}})->Unit(benchmark::kMillisecond);
 
@@ -201,7 +114,7 @@ void BM_SkipTransmissionOff(benchmark::State& state) {
   const GlobalAlgorithm algo = kAlgos[state.range(0)];
   state.SetLabel(globalAlgorithmName(algo));
   const Scene s = benchScene(algo, false, false);
-  RenderOptions on = options(8), off = on;
+  RenderOptions on = primaryOptions(8), off = on;
   off.skip.transmission = false;
   timeConfiguration(state, s, off, &s, &on);
 }
@@ -214,7 +127,7 @@ void BM_DispersiveGlass(benchmark::State& state) {
   const GlobalAlgorithm algo = kAlgos[state.range(0)];
   state.SetLabel(globalAlgorithmName(algo));
   const Scene disp = benchScene(algo, true), plain = benchScene(algo, false);
-  RenderOptions o = options(8);
+  RenderOptions o = primaryOptions(8);
   o.skip.reduceWavelengths = false;
   timeConfiguration(state, disp, o, &plain, &o);
 }
@@ -224,7 +137,7 @@ void BM_SkipDispersionOff(benchmark::State& state) {
   const GlobalAlgorithm algo = kAlgos[state.range(0)];
   state.SetLabel(globalAlgorithmName(algo));
   const Scene plain = benchScene(algo, false);
-  RenderOptions on = options(8), off = on;
+  RenderOptions on = primaryOptions(8), off = on;
   on.skip.reduceWavelengths = off.skip.reduceWavelengths = false;
   off.skip.dispersion = false;
   timeConfiguration(state, plain, off, &plain, &on);
@@ -239,7 +152,7 @@ void BM_DispersionNoise(benchmark::State& state) {
   const DispersionMode mode = state.range(0) == 0 ? DispersionMode::Hero : DispersionMode::Split;
   state.SetLabel(mode == DispersionMode::Hero ? "hero" : "split");
   auto spread = [](const Scene& s) {
-    RenderOptions o = options(8);
+    RenderOptions o = primaryOptions(8);
     o.spp = 4;
     o.pixelSampling = PixelSampling::Center;
     o.sampling = WavelengthSampling::Visible;
@@ -268,7 +181,7 @@ void BM_DispersionNoise(benchmark::State& state) {
   for (auto _ : state) {
     const Scene disp = benchScene(GlobalAlgorithm::Whitted, true, true, mode), plain = benchScene(GlobalAlgorithm::Whitted, false);
     ratio = spread(disp) / spread(plain);
-    RenderOptions o = options(8);
+    RenderOptions o = primaryOptions(8);
     o.skip.reduceWavelengths = false;
     timeRatio = imageSeconds(disp, o) / imageSeconds(plain, o);
   }

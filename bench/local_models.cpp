@@ -8,29 +8,23 @@
 // rays_on / rays_off = shadow rays traced each way.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
+#include <cmath>
 #include <memory>
 
+#include "bench_util.h"
 #include "spectral/render/renderer.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
 namespace {
 
-double threadSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::primaryOptions;
+using bench::renderImage;
 
 Material mat(const char* name, LocalModel m, Spectrum kd, Spectrum ks, float e) {
-  Material x;
-  x.name = name;
-  x.model = m;
+  Material x = build::material(name, std::move(m), kd, ks, e);
   x.ka = kd;
-  x.kd = std::move(kd);
-  x.ks = std::move(ks);
-  x.m = e;
   return x;
 }
 
@@ -39,94 +33,42 @@ Material mat(const char* name, LocalModel m, Spectrum kd, Spectrum ks, float e) 
 const Scene& fixedScene() {
   static const Scene s = [] {
     Scene sc;
-    sc.camera.position = {0, 2, -7};
-    sc.camera.lookAt = {0, 0.8f, 0};
-    sc.camera.fovDeg = 45;
-    sc.camera.width = 160;
-    sc.camera.height = 120;
+    sc.camera = build::camera({0, 2, -7}, {0, 0.8f, 0}, 160, 120, 45);
     const Spectrum red = Spectrum::table({400, 550, 700}, {0.1f, 0.2f, 0.7f});
-    sc.materials.push_back(mat("floor", LocalModel::Lambert, Spectrum::constant(0.7f), Spectrum::constant(0), 1));
-    sc.materials.push_back(mat("lambert", LocalModel::Lambert, red, Spectrum::constant(0), 1));
-    sc.materials.push_back(mat("phong", LocalModel::Phong, red, Spectrum::constant(0.4f), 60));
-    sc.materials.push_back(mat("blinn-phong", LocalModel::BlinnPhong, red, Spectrum::constant(0.4f), 60));
-    Material gold = mat("blinn", LocalModel::Blinn, Spectrum::constant(0.05f), Spectrum::constant(1.0f), 1);
+    const Spectrum none = Spectrum::constant(0);
+    sc.materials.push_back(mat("floor", LambertModel{}, Spectrum::constant(0.7f), none, 1));
+    sc.materials.push_back(mat("lambert", LambertModel{}, red, none, 1));
+    sc.materials.push_back(mat("phong", PhongModel{}, red, Spectrum::constant(0.4f), 60));
+    sc.materials.push_back(mat("blinn-phong", BlinnPhongModel{}, red, Spectrum::constant(0.4f), 60));
+    Material gold = mat("blinn", BlinnModel{MicrofacetDistribution::Beckmann, 0.2f}, Spectrum::constant(0.05f),
+                        Spectrum::constant(1.0f), 1);
     gold.ior = Ior::conductor({400, 500, 600, 700}, {1.47f, 0.97f, 0.25f, 0.16f}, {1.95f, 1.87f, 2.98f, 3.95f});
     gold.hasIor = true;
-    gold.roughness = 0.2f;
     sc.materials.push_back(gold);
-    sc.materials.push_back(mat("opengl", LocalModel::OpenGL, red, Spectrum::constant(0.5f), 32));
-    Shape floor;
-    floor.type = ShapeType::Plane;
-    floor.normal = {0, 1, 0};
-    floor.material = 0;
-    sc.shapes.push_back(floor);
-    for (int i = 0; i < 5; ++i) {
-      Shape sp;
-      sp.type = ShapeType::Sphere;
-      sp.center = {-3.0f + 1.5f * static_cast<float>(i), 0.6f, 0.0f};
-      sp.radius = 0.6f;
-      sp.material = 1 + i;
-      sc.shapes.push_back(sp);
-    }
-    Light amb;
-    amb.type = LightType::Ambient;
-    amb.intensity = Spectrum::constant(0.05f);
-    Light pt;
-    pt.type = LightType::Point;
-    pt.position = {3, 5, -4};
-    pt.intensity = Spectrum::blackbody(3200).scaled(2e-4f);
-    Light spot;
-    spot.type = LightType::Spot;
-    spot.position = {-2, 4, -1};
-    spot.direction = Imath::V3f(0.3f, -1, 0.2f).normalized();
-    spot.spotAngleDeg = 30;
-    spot.spotExponent = 4;
-    spot.intensity = Spectrum::constant(1.5f);
-    Light gonio;
-    gonio.type = LightType::Goniometric;
-    gonio.position = {0, 4, 1};
-    gonio.direction = {0, -1, 0};
-    gonio.reference = {1, 0, 0};
-    gonio.intensity = Spectrum::constant(0.01f);
-    gonio.goniometric = std::make_shared<const GoniometricTable>(
+    sc.materials.push_back(mat("opengl", OpenGLModel{}, red, Spectrum::constant(0.5f), 32));
+    sc.shapes.push_back(build::plane({0, 0, 0}, {0, 1, 0}, 0));
+    for (int i = 0; i < 5; ++i)
+      sc.shapes.push_back(build::sphere({-3.0f + 1.5f * static_cast<float>(i), 0.6f, 0.0f}, 0.6f, 1 + i));
+    const auto table = std::make_shared<const GoniometricTable>(
         makeTypeCTable({0, 30, 60, 90}, {0, 90, 180}, {100, 80, 40, 5, 100, 60, 20, 2, 100, 90, 60, 10}, 1.0, "bench"));
-    Light area;
-    area.type = LightType::Area;
-    area.corner = {-1, 5, -1};
-    area.edge1 = {2, 0, 0};
-    area.edge2 = {0, 0, 2};  // edge1 × edge2 = x × z = −y: it emits downwards
-    area.intensity = Spectrum::constant(2.0f);
-    area.samples = 16;
-    sc.lights = {amb, pt, spot, gonio, area};
+    sc.lights = {build::ambientLight(Spectrum::constant(0.05f)),
+                 build::pointLight({3, 5, -4}, Spectrum::blackbody(3200).scaled(2e-4f)),
+                 build::spotLight({-2, 4, -1}, Imath::V3f(0.3f, -1, 0.2f).normalized(), 30, 4, Spectrum::constant(1.5f)),
+                 build::goniometricLight({0, 4, 1}, {0, -1, 0}, {1, 0, 0}, table, Spectrum::constant(0.01f)),
+                 // edge1 × edge2 = x × z = −y: it emits downwards
+                 build::quadAreaLight({-1, 5, -1}, {2, 0, 0}, {0, 0, 2}, Spectrum::constant(2.0f), 16)};
     return sc;
   }();
   return s;
 }
 
-RenderOptions options(int n) {
-  RenderOptions o;
-  o.wavelengths = n;
-  o.spp = 1;
-  o.pixelSampling = PixelSampling::Center;
-  o.progress = false;
-  return o;
-}
-
-// Single-thread render of the whole image; returns the counters and adds the thread time.
-RayCounters renderOnce(const Renderer& r, Film& film, double& seconds) {
-  const double t0 = threadSeconds();
-  const RayCounters c = r.renderRegion(film, 0, 0, film.width(), film.height());
-  seconds += threadSeconds() - t0;
-  return c;
-}
-
 void BM_LocalModelsFixedScene(benchmark::State& state) {
-  const Renderer r(fixedScene(), options(static_cast<int>(state.range(0))));
+  const Renderer r(fixedScene(), primaryOptions(static_cast<int>(state.range(0))));
   Film film = r.makeFilm();
   double seconds = 0;
   std::uint64_t rays = 0;
   for (auto _ : state) {
-    const RayCounters c = renderOnce(r, film, seconds);
+    const RayCounters c = renderImage(r, film, seconds);
     rays += c.camera + c.shadow;
     state.SetIterationTime(seconds);
     seconds = 0;
@@ -137,7 +79,7 @@ BENCHMARK(BM_LocalModelsFixedScene)->Arg(4)->Arg(8)->Arg(16)->UseManualTime()->U
 
 // One skip on and off on the same scene: each iteration renders both ways.
 void timeSkip(benchmark::State& state, const Scene& scene, int n, void (*turnOff)(SkipOptions&)) {
-  RenderOptions on = options(n), off = options(n);
+  RenderOptions on = primaryOptions(n), off = primaryOptions(n);
   turnOff(off.skip);
   const Renderer ron(scene, on), roff(scene, off);
   Film fon = ron.makeFilm(), foff = roff.makeFilm();
@@ -145,10 +87,10 @@ void timeSkip(benchmark::State& state, const Scene& scene, int n, void (*turnOff
   RayCounters con, coff;
   for (auto _ : state) {
     double t = 0;
-    con = renderOnce(ron, fon, t);
+    con = renderImage(ron, fon, t);
     ton += t;
     state.SetIterationTime(t);
-    coff = renderOnce(roff, foff, toff);
+    coff = renderImage(roff, foff, toff);
   }
   state.counters["off_over_on"] = toff / ton;
   state.counters["rays_on"] = static_cast<double>(con.shadow);
@@ -167,12 +109,8 @@ void BM_SkipLightCutoff(benchmark::State& state) {
   static const Scene s = [] {
     Scene sc = fixedScene();
     for (int i = 0; i < 8; ++i) {
-      Light l;
-      l.type = LightType::Point;
-      l.position = {40.0f * std::cos(0.8f * static_cast<float>(i)), 6.0f, 40.0f * std::sin(0.8f * static_cast<float>(i))};
-      l.intensity = Spectrum::constant(1.0f);
-      l.attenuation = {1, 0, 0};
-      sc.lights.push_back(l);
+      const float a = 0.8f * static_cast<float>(i);
+      sc.lights.push_back(build::pointLight({40.0f * std::cos(a), 6.0f, 40.0f * std::sin(a)}, Spectrum::constant(1.0f), {1, 0, 0}));
     }
     sc.render.lightCutoff = 1e-3f;
     return sc;
@@ -204,7 +142,7 @@ void BM_SkipWavelengths(benchmark::State& state) {
     Scene sc = fixedScene();
     for (Material& m : sc.materials) {
       m.ka = m.kd = Spectrum::constant(0.5f);
-      if (m.model == LocalModel::Blinn) m.ior = Ior::conductor(0.3, 3.0);
+      if (std::holds_alternative<BlinnModel>(m.model)) m.ior = Ior::conductor(0.3, 3.0);
     }
     const Spectrum bb = Spectrum::blackbody(4000);
     const float scales[] = {2e-5f, 2e-4f, 2e-4f, 2e-6f, 3e-4f};

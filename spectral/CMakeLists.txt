@@ -26,6 +26,10 @@ target_compile_definitions(spectral_io PRIVATE SPECTRAL_SOURCE_DIR="${PROJECT_SO
 
 # scene: the JSON scene file, geometry, meshes.
 spectral_layer(spectral_scene scene)
+# The light types and local models (models/lights, models/local) read their own scene-file keys:
+# their .cpp files are the scene layer's, their headers the models layer's.
+file(GLOB _model_types CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/lights/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/models/local/*.cpp)
+target_sources(spectral_scene PRIVATE ${_model_types})
 target_link_libraries(spectral_scene PUBLIC spectral_core spectral_io PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
 
 # models: the illumination models, shared by every algorithm (header-mostly).

@@ -1,4 +1,5 @@
-# One GoogleTest binary per folder of tests/ (tests/core → test_core, ...).
+# One GoogleTest binary per folder of tests/ (tests/core → test_core, ...); a folder without
+# *_test.cpp (tests/support: header-only builders, included as "tests/support/...") gets none.
 include(GoogleTest)
 file(GLOB _dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(_d ${_dirs})
@@ -13,8 +14,7 @@ foreach(_d ${_dirs})
         target_link_libraries(test_${_name} PRIVATE compare_lib)
       endif()
       target_compile_definitions(test_${_name} PRIVATE
-        SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPECTRAL_BINARY_DIR="${PROJECT_BINARY_DIR}"
-        SPECTRAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+        SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPECTRAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
       gtest_discover_tests(test_${_name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
     endif()
   endif()

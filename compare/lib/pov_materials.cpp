@@ -11,7 +11,6 @@
 namespace spectral::compare {
 
 using spectral::GlobalAlgorithm;
-using spectral::LocalModel;
 using spectral::TransparencyMode;
 using spectral::Vec3;
 using sdl::rgb;
@@ -33,7 +32,7 @@ spectral::Spectrum normalFresnel(const spectral::Material& m) {
 // The Phong-exponent equivalent of a microfacet distribution near its peak: cos^e(α) ≈
 // exp(−e·α²/2) against Beckmann and Gaussian exp(−α²/m²) (e = 2/m²) and Trowbridge–Reitz
 // (c²/(cos²α·(c² − 1) + 1))² ≈ 1 − 2α²(1 − c²)/c² (e = 4(1 − c²)/c²).
-double microfacetExponent(const spectral::Material& m) {
+double microfacetExponent(const spectral::BlinnModel& m) {
   const double r = std::max(1e-3f, m.roughness);
   switch (m.distribution) {
     case spectral::MicrofacetDistribution::Gaussian:
@@ -105,43 +104,58 @@ std::string textureBlock(const Imath::V3d& kd, const Common& c, const std::strin
                      f.sdl);
 }
 
-// The highlight of the local model at the first hit (local algorithm).
+// The highlight of each local model at the first hit (local algorithm): one overload per
+// alternative of spectral::LocalModel (the visit in localHighlight fails to compile when a
+// model has none). Each returns the finish's highlight keywords and adds its fidelity row.
+struct PovHighlightMapper {
+  const spectral::Material& m;
+  double ks;
+  const spectral::RgbColorSpace& cs;
+  const std::string& name;
+  const spectral::Scene& scene;
+  FidelityTable& fid;
+
+  std::string operator()(const spectral::LambertModel&) const {
+    fid.add(name + " model", Fidelity::Exact, "Lambert: diffuse only");
+    return "";
+  }
+  std::string operator()(const spectral::PhongModel&) const {
+    fid.add(name + " model", Fidelity::Exact, "Phong (L·R)^m: phong k_s, phong_size m");
+    return fmt::format(" phong {:.7g} phong_size {:.7g}", ks, m.m);
+  }
+  std::string operator()(const spectral::BlinnPhongModel&) const {
+    fid.add(name + " model", Fidelity::Exact, "Blinn-Phong (N·H)^m: specular k_s, roughness 1/m");
+    return fmt::format(" specular {:.7g} roughness {:.7g}", ks, 1.0 / m.m);
+  }
+  std::string operator()(const spectral::BlinnModel& blinn) const {
+    const double f0 = m.hasIor ? luminance(normalFresnelRgb(m, cs), cs) : 0.0;
+    const double e = microfacetExponent(blinn);
+    fid.add(name + " model", Fidelity::Approximate,
+            fmt::format("Torrance–Sparrow D·G·F/(N·A) has no POV-Ray form: specular k_s·F(0) = {:.4g}, (N·H)^{:.4g} "
+                        "fitted to D at its peak; G, the 1/(N·A) growth towards grazing angles and F(θ) are lost{}",
+                        ks * f0, e,
+                        m.ior.isConductor() ? "; a conductor's coloured F(0) becomes its luminance (POV-Ray "
+                                              "highlights have one amount)"
+                                            : ""));
+    return fmt::format(" specular {:.7g} roughness {:.7g}", ks * f0, 1.0 / e);
+  }
+  std::string operator()(const spectral::OpenGLModel&) const {
+    bool plain = true;
+    for (const auto& l : scene.lights) {
+      if (l.is<spectral::AmbientLight>()) continue;
+      if (!l.opengl.ambient.isZero() || l.opengl.diffuse || l.opengl.specular) plain = false;
+    }
+    fid.add(name + " model", plain ? Fidelity::Exact : Fidelity::Approximate,
+            plain ? "OpenGL fixed function with C_Ldiff = C_Lspek = I, C_Lamb = 0: ambient, Lambert and specular k_s "
+                    "(N·H)^m (roughness 1/m), the spot factor and f(r) of the lights"
+                  : "OpenGL per-light colours: POV-Ray lights have one colour (I used), no per-light ambient");
+    return fmt::format(" specular {:.7g} roughness {:.7g}", ks, 1.0 / m.m);
+  }
+};
+
 std::string localHighlight(const spectral::Material& m, double ks, const spectral::RgbColorSpace& cs, const std::string& name,
                            const spectral::Scene& scene, FidelityTable& fid) {
-  switch (m.model) {
-    case LocalModel::Lambert: fid.add(name + " model", Fidelity::Exact, "Lambert: diffuse only"); return "";
-    case LocalModel::Phong:
-      fid.add(name + " model", Fidelity::Exact, "Phong (L·R)^m: phong k_s, phong_size m");
-      return fmt::format(" phong {:.7g} phong_size {:.7g}", ks, m.m);
-    case LocalModel::BlinnPhong:
-      fid.add(name + " model", Fidelity::Exact, "Blinn-Phong (N·H)^m: specular k_s, roughness 1/m");
-      return fmt::format(" specular {:.7g} roughness {:.7g}", ks, 1.0 / m.m);
-    case LocalModel::Blinn: {
-      const double f0 = m.hasIor ? luminance(normalFresnelRgb(m, cs), cs) : 0.0;
-      const double e = microfacetExponent(m);
-      fid.add(name + " model", Fidelity::Approximate,
-              fmt::format("Torrance–Sparrow D·G·F/(N·A) has no POV-Ray form: specular k_s·F(0) = {:.4g}, (N·H)^{:.4g} "
-                          "fitted to D at its peak; G, the 1/(N·A) growth towards grazing angles and F(θ) are lost{}",
-                          ks * f0, e,
-                          m.ior.isConductor() ? "; a conductor's coloured F(0) becomes its luminance (POV-Ray "
-                                                "highlights have one amount)"
-                                              : ""));
-      return fmt::format(" specular {:.7g} roughness {:.7g}", ks * f0, 1.0 / e);
-    }
-    case LocalModel::OpenGL: {
-      bool plain = true;
-      for (const auto& l : scene.lights) {
-        if (l.type == spectral::LightType::Ambient) continue;
-        if (!l.glAmbient.isZero() || l.glDiffuse || l.glSpecular) plain = false;
-      }
-      fid.add(name + " model", plain ? Fidelity::Exact : Fidelity::Approximate,
-              plain ? "OpenGL fixed function with C_Ldiff = C_Lspek = I, C_Lamb = 0: ambient, Lambert and specular k_s "
-                      "(N·H)^m (roughness 1/m), the spot factor and f(r) of the lights"
-                    : "OpenGL per-light colours: POV-Ray lights have one colour (I used), no per-light ambient");
-      return fmt::format(" specular {:.7g} roughness {:.7g}", ks, 1.0 / m.m);
-    }
-  }
-  return "";
+  return std::visit(PovHighlightMapper{m, ks, cs, name, scene, fid}, m.model);
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
 
   Imath::V3d ambient(0.0);
   for (const auto& l : scene.lights)
-    if (l.type == spectral::LightType::Ambient) ambient += emissionRgb(l.intensity, cs);
+    if (l.is<spectral::AmbientLight>()) ambient += emissionRgb(l.intensity, cs);
   // The ray tree: POV-Ray counts the camera ray as level 1; adc_bailout is our threshold.
   std::string radiosity;
   if (opt.radiosity) {

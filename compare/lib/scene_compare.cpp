@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "block_mean.h"
@@ -17,42 +16,16 @@
 namespace spectral::compare {
 namespace fs = std::filesystem;
 
-CompareBlock readCompareBlock(const std::string& compareJson, const std::string& scenePath) {
-  CompareBlock cb;
-  Agreement& a = cb.agreement;
-  if (compareJson.empty()) return cb;
-  const auto j = nlohmann::json::parse(compareJson);
-  const std::vector<std::string> keys{"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e",
-                                      "max_fraction_over", "min_ssim", "min_psnr", "reason", "spp", "block", "jitter"};
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-      throw std::runtime_error(fmt::format("{}: at /compare/{}: unknown key (known: {})", scenePath, it.key(),
-                                           fmt::join(keys, ", ")));
-    if (it.key() == "jitter") {
-      if (!it->is_boolean()) throw std::runtime_error(fmt::format("{}: at /compare/jitter: expected true or false", scenePath));
-    } else if (it.key() != "reason" && !it->is_number())
-      throw std::runtime_error(fmt::format("{}: at /compare/{}: expected a number", scenePath, it.key()));
-  }
-  auto num = [&](const char* k) -> std::optional<double> {
-    if (j.contains(k)) return j[k].get<double>();
-    return std::nullopt;
-  };
-  a.maxMeanDeltaE = num("max_mean_delta_e");
-  a.maxP99DeltaE = num("max_p99_delta_e");
-  a.maxMaxDeltaE = num("max_max_delta_e");
-  a.maxFractionOver = num("max_fraction_over");
-  a.minSsim = num("min_ssim");
-  a.minPsnr = num("min_psnr");
-  if (j.contains("reason")) a.reason = j["reason"].get<std::string>();
-  if (j.contains("spp")) cb.spp = j["spp"].get<int>();
-  if (j.contains("jitter")) cb.jitter = j["jitter"].get<bool>();
-  if (j.contains("block")) {
-    const double b = j["block"].get<double>();
-    if (!(b >= 1 && b <= 64 && b == static_cast<int>(b)))
-      throw std::runtime_error(fmt::format("{}: at /compare/block: expected an integer from 1 to 64, got {}", scenePath, b));
-    cb.block = static_cast<int>(b);
-  }
-  return cb;
+Agreement agreementOf(const spectral::ComparisonSettings& c) {
+  Agreement a;
+  a.maxMeanDeltaE = c.maxMeanDeltaE;
+  a.maxP99DeltaE = c.maxP99DeltaE;
+  a.maxMaxDeltaE = c.maxMaxDeltaE;
+  a.maxFractionOver = c.maxFractionOver;
+  a.minSsim = c.minSsim;
+  a.minPsnr = c.minPsnr;
+  a.reason = c.reason;
+  return a;
 }
 
 namespace {
@@ -70,8 +43,8 @@ RgbImage toRgbImage(const ImageBuffer& buf) {
 SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOptions& opt) {
   const Scene scene = loadScene(scenePath.string());
   const std::string stem = scenePath.stem().string();
-  const CompareBlock cb = readCompareBlock(scene.compareJson, scenePath.string());
-  const Agreement& agreement = cb.agreement;
+  const spectral::ComparisonSettings cb = scene.comparison.value_or(spectral::ComparisonSettings{});
+  const Agreement agreement = agreementOf(cb);
   const int spp = opt.spp > 0 ? opt.spp : cb.spp, block = cb.block;
   bool jitter = opt.jitter || cb.jitter.value_or(false);
   fs::create_directories(opt.outDir);

@@ -8,6 +8,7 @@
 
 #include "html_report.h"
 #include "image_metrics.h"
+#include "spectral/scene/comparison_settings.h"
 
 namespace spectral::compare {
 
@@ -33,14 +34,7 @@ struct SceneCompareResult {
 // Throws std::runtime_error (scene errors, POV-Ray failures) with a message naming the scene.
 SceneCompareResult compareScene(const std::filesystem::path& scenePath, const SceneCompareOptions& options);
 
-// The scene's "compare" block (refscenes/README.md): agreement limits (unset block: none, the
-// row is "unchecked"), samples per pixel, the block size of block means, and jitter.
-struct CompareBlock {
-  Agreement agreement;
-  int spp = 0;                // 0: not given
-  int block = 1;              // compare means of block × block pixels
-  std::optional<bool> jitter;  // not given: the options' choice
-};
-CompareBlock readCompareBlock(const std::string& compareJson, const std::string& scenePath);
+// The agreement limits of a scene's "compare" block (spectral/scene/comparison_settings.h).
+Agreement agreementOf(const spectral::ComparisonSettings& c);
 
 }  // namespace spectral::compare

@@ -10,8 +10,7 @@ inline constexpr float kLambdaMin = 360.0f;
 inline constexpr float kLambdaMax = 830.0f;
 inline constexpr float kLambdaRange = kLambdaMax - kLambdaMin;
 
-// Wavelength counts the renderer is compiled for (chosen at run time among these).
-inline constexpr std::array<int, 3> kSupportedWavelengthCounts{4, 8, 16};
+// The wavelength counts the renderer is compiled for: kSupportedWavelengthCounts, wavelength_counts.h.
 
 // Importance density over the visible range: p(λ) ∝ 1/cosh²(B·(λ − 538 nm)), the form proposed by
 // Radziszewski, Boryczko and Alda (2009) for sampling where the CIE observer is sensitive, here

@@ -18,9 +18,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../scene/scene.h"
-
 namespace spectral {
+
+// The distribution D of Blinn's choices.
+enum class MicrofacetDistribution { Gaussian, Beckmann, TrowbridgeReitz };
 
 inline float microfacetD(MicrofacetDistribution d, float cosAlpha, float m) {
   if (!(cosAlpha > 0.0f)) return 0.0f;

@@ -15,27 +15,29 @@
 #include <vector>
 
 #include "../core/sampled_spectrum.h"
-#include "light_sources.h"
+#include "light_spectra.h"
 #include "shading_context.h"
-#include "surface_coefficients.h"
 
 namespace spectral {
 
+// Coeffs: the material's coefficients at the sampled wavelengths (SurfaceCoefficients<N>:
+// emission, k_a, k_d, k_s as SampledSpectrum<N>, m).
+
 // C_e + C_a.
-template <int N>
-SampledSpectrum<N> openglBase(const SurfaceCoefficients<N>& c, const SampledSpectrum<N>& Camb) {
+template <int N, class Coeffs>
+SampledSpectrum<N> openglBase(const Coeffs& c, const SampledSpectrum<N>& Camb) {
   return c.emission + c.ka * Camb;
 }
 
 // C_La,j.
-template <int N>
-SampledSpectrum<N> openglLightAmbient(const SurfaceCoefficients<N>& c, const LightSpectra<N>& l) {
+template <int N, class Coeffs>
+SampledSpectrum<N> openglLightAmbient(const Coeffs& c, const LightSpectra<N>& l) {
   return c.ka * l.glAmbient;
 }
 
 // C_Ld,j + C_Ls,j at ctx.L.
-template <int N>
-SampledSpectrum<N> openglLightDirect(const SurfaceCoefficients<N>& c, const ShadingContext& ctx, const LightSpectra<N>& l) {
+template <int N, class Coeffs>
+SampledSpectrum<N> openglLightDirect(const Coeffs& c, const ShadingContext& ctx, const LightSpectra<N>& l) {
   const float NdotL = ctx.NdotL();
   if (!(NdotL > 0.0f)) return SampledSpectrum<N>(0.0f);
   SampledSpectrum<N> C = c.kd * l.glDiffuse * NdotL;
@@ -54,8 +56,8 @@ struct OpenGLLight {
 };
 
 // The whole sum for a shading context whose N and A are set (no shadows, as in OpenGL).
-template <int N>
-SampledSpectrum<N> openglModel(const SurfaceCoefficients<N>& c, const ShadingContext& ctx, const SampledSpectrum<N>& Camb,
+template <int N, class Coeffs>
+SampledSpectrum<N> openglModel(const Coeffs& c, const ShadingContext& ctx, const SampledSpectrum<N>& Camb,
                                const std::vector<OpenGLLight<N>>& lights) {
   SampledSpectrum<N> C = openglBase(c, Camb);
   for (const auto& l : lights)

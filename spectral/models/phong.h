@@ -4,17 +4,13 @@
 // (the light farther than 90° from the mirror direction) gives 0. Whether the light is in front
 // of the surface at all (N·L > 0) is the local model's test, not this term's.
 #pragma once
-#include <algorithm>
-#include <cmath>
-
-#include "../core/sampled_spectrum.h"
+#include "power_lobe.h"
 
 namespace spectral {
 
 template <int N>
 SampledSpectrum<N> phongSpecular(const SampledSpectrum<N>& ks, float cosGamma, float m, const SampledSpectrum<N>& I) {
-  if (!(cosGamma > 0.0f)) return SampledSpectrum<N>(0.0f);
-  return ks * I * std::pow(std::min(cosGamma, 1.0f), m);
+  return powerLobe(ks, cosGamma, m, I);
 }
 
 }  // namespace spectral

@@ -12,10 +12,8 @@ template <int N>
 struct SurfaceCoefficients {
   SampledSpectrum<N> ka, kd, ks, emission;
   float m = 1.0f;
-  // The Torrance–Sparrow (`blinn`) parameters and the interface's index n(λ) + ik(λ) (sampled
-  // when the material has an IOR; k = 0 and conductor = false for dielectrics).
-  MicrofacetDistribution distribution = MicrofacetDistribution::Beckmann;
-  float roughness = 0.3f;
+  // The interface's index n(λ) + ik(λ) (sampled when the material has an IOR; k = 0 and
+  // conductor = false for dielectrics): the Fresnel term of `blinn`.
   SampledSpectrum<N> n{1.0f}, k{0.0f};
   bool conductor = false;
 
@@ -27,8 +25,6 @@ struct SurfaceCoefficients {
     c.ks = mat.ks.sample(w);
     c.emission = mat.emission.sample(w);
     c.m = mat.m;
-    c.distribution = mat.distribution;
-    c.roughness = mat.roughness;
     if (mat.hasIor) {
       c.n = mat.ior.sampleN(w);
       c.conductor = mat.ior.isConductor();

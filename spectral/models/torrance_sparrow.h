@@ -9,7 +9,6 @@
 #include <algorithm>
 
 #include "../core/sampled_spectrum.h"
-#include "../scene/scene.h"
 #include "fresnel.h"
 #include "microfacet.h"
 #include "shading_context.h"

@@ -21,13 +21,13 @@
 #include <cmath>
 
 #include "../core/sampled_spectrum.h"
+#include "power_lobe.h"
 
 namespace spectral {
 
 template <int N>
 SampledSpectrum<N> transmissionHighlight(const SampledSpectrum<N>& kt, float cosPhi, float p, const SampledSpectrum<N>& I) {
-  if (!(cosPhi > 0.0f)) return SampledSpectrum<N>(0.0f);
-  return kt * I * std::pow(std::min(cosPhi, 1.0f), p);
+  return powerLobe(kt, cosPhi, p, I);
 }
 
 // The same with cos φ per wavelength (T(λ) differs where n(λ) does).
@@ -35,7 +35,7 @@ template <int N>
 SampledSpectrum<N> transmissionHighlight(const SampledSpectrum<N>& kt, const SampledSpectrum<N>& cosPhi, float p,
                                          const SampledSpectrum<N>& I) {
   SampledSpectrum<N> r;
-  for (int i = 0; i < N; ++i) r[i] = cosPhi[i] > 0.0f ? kt[i] * I[i] * std::pow(std::min(cosPhi[i], 1.0f), p) : 0.0f;
+  for (int i = 0; i < N; ++i) r[i] = cosPhi[i] > 0.0f ? kt[i] * I[i] * powerLobeFactor(cosPhi[i], p) : 0.0f;
   return r;
 }
 

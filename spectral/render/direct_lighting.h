@@ -44,7 +44,7 @@ struct LightSet {
     s.cutoff = scene.render.lightCutoff;
     for (size_t i = 0; i < scene.lights.size(); ++i) {
       const Light& l = scene.lights[i];
-      (l.type == LightType::Ambient ? s.ambient : s.direct).push_back(static_cast<int>(i));
+      (l.is<AmbientLight>() ? s.ambient : s.direct).push_back(static_cast<int>(i));
       s.peak.push_back(lightPeak(l));
       s.sampleCount.push_back(lightSampleCount(l));
     }
@@ -83,9 +83,9 @@ SampledSpectrum<N> sumDirectLighting(const Scene& scene, const LightSet& lights,
   for (int j : lights.direct) {
     const Light& light = scene.lights[j];
     const int n = lights.sampleCount[j];
-    const bool isArea = light.type == LightType::Area;
+    const bool extended = lightIsExtended(light);
     const std::uint32_t dim0 = sampler.dimension();
-    if (isArea) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
+    if (extended) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
     // A whole light below the tangent plane: nothing but OpenGL's unshadowed ambient could come.
     if (skip.cullLights && !unshadowed && !lightCanReach(light, p.P, p.Ng)) {
       counters.shadowSkipped += static_cast<std::uint64_t>(n);
@@ -98,7 +98,7 @@ SampledSpectrum<N> sumDirectLighting(const Scene& scene, const LightSet& lights,
     jitter.setDimension(dim0);
     for (int k = 0; k < n; ++k) {
       float u0 = 0.5f, u1 = 0.5f;
-      if (isArea) {
+      if (extended) {
         u0 = jitter.get1D();
         u1 = jitter.get1D();
       }
@@ -108,7 +108,7 @@ SampledSpectrum<N> sumDirectLighting(const Scene& scene, const LightSet& lights,
         continue;
       }
       if (unshadowed && s.factor > 0.0f) {
-        if (!haveSpectra) spectra = LightSpectra<N>::at(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
         L += term.unshadowed(spectra) * s.factor;
       }
       const ShadingContext lc = p.ctx.withLight(s.L);
@@ -124,14 +124,14 @@ SampledSpectrum<N> sumDirectLighting(const Scene& scene, const LightSet& lights,
       // An area light has no geometry; the segment stops just short of it, so that an emitting
       // shape placed exactly on the light does not shadow it.
       shadow.tmax = std::isinf(s.distance) ? std::numeric_limits<float>::infinity()
-                                           : (isArea ? s.distance * (1.0f - 1e-4f) : s.distance) - 2.0f * offset;
+                                           : (extended ? s.distance * (1.0f - 1e-4f) : s.distance) - 2.0f * offset;
       if (!(shadow.tmax > 0.0f)) {  // the light sits on the surface
         ++counters.shadowSkipped;
         continue;
       }
       ++counters.shadow;
       if (geometry.occluded(shadow) || !contributes) continue;
-      if (!haveSpectra) spectra = LightSpectra<N>::at(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+      if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
       L += term.direct(lc, spectra) * s.factor;
     }
   }

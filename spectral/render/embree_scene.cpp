@@ -211,6 +211,32 @@ struct EmbreeScene::Impl {
   }
 };
 
+namespace {
+
+// Commits the geometry, attaches it to the scene, and keeps its record under its geomID.
+using Records = std::vector<std::unique_ptr<GeometryRecord>>;
+void attach(RTCScene scene, Records& records, RTCGeometry g, std::unique_ptr<GeometryRecord> record) {
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  if (records.size() <= id) records.resize(id + 1);
+  records[id] = std::move(record);
+}
+
+// A user geometry of `count` primitives (spheres or planes) with its callbacks.
+void attachUser(RTCDevice device, RTCScene scene, Records& records, unsigned count, std::unique_ptr<GeometryRecord> record,
+                RTCBoundsFunction bounds, RTCIntersectFunctionN intersect, RTCOccludedFunctionN occluded) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, count);
+  rtcSetGeometryUserData(g, record.get());
+  rtcSetGeometryBoundsFunction(g, bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, intersect);
+  rtcSetGeometryOccludedFunction(g, occluded);
+  attach(scene, records, g, std::move(record));
+}
+
+}  // namespace
+
 float EmbreeScene::rayOffset(const Imath::V3f& P) {
   const float m = std::max({std::fabs(P.x), std::fabs(P.y), std::fabs(P.z), 1.0f});
   return 1e-4f * m;
@@ -323,44 +349,22 @@ EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
         }
         for (size_t t = 0; t < s.triangles.size(); ++t)
           for (int k = 0; k < 3; ++k) ib[3 * t + k] = static_cast<unsigned>(s.triangles[t][k]);
-        rtcCommitGeometry(g);
         auto rec = std::make_unique<GeometryRecord>();
         rec->kind = Kind::Mesh;
         rec->meshShape = idx;
-        const unsigned id = rtcAttachGeometry(im.scene, g);
-        rtcReleaseGeometry(g);
-        if (im.records.size() <= id) im.records.resize(id + 1);
-        im.records[id] = std::move(rec);
+        attach(im.scene, im.records, g, std::move(rec));
         break;
       }
     }
   }
 
   if (!spheres->spheres.empty()) {
-    RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(spheres->spheres.size()));
-    rtcSetGeometryUserData(g, spheres.get());
-    rtcSetGeometryBoundsFunction(g, sphereBoundsFn, nullptr);
-    rtcSetGeometryIntersectFunction(g, sphereIntersectFn);
-    rtcSetGeometryOccludedFunction(g, sphereOccludedFn);
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(im.scene, g);
-    rtcReleaseGeometry(g);
-    if (im.records.size() <= id) im.records.resize(id + 1);
-    im.records[id] = std::move(spheres);
+    const auto count = static_cast<unsigned>(spheres->spheres.size());
+    attachUser(im.device, im.scene, im.records, count, std::move(spheres), sphereBoundsFn, sphereIntersectFn, sphereOccludedFn);
   }
   if (!planes->planes.empty()) {
-    RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(planes->planes.size()));
-    rtcSetGeometryUserData(g, planes.get());
-    rtcSetGeometryBoundsFunction(g, planeBoundsFn, nullptr);
-    rtcSetGeometryIntersectFunction(g, planeIntersectFn);
-    rtcSetGeometryOccludedFunction(g, planeOccludedFn);
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(im.scene, g);
-    rtcReleaseGeometry(g);
-    if (im.records.size() <= id) im.records.resize(id + 1);
-    im.records[id] = std::move(planes);
+    const auto count = static_cast<unsigned>(planes->planes.size());
+    attachUser(im.device, im.scene, im.records, count, std::move(planes), planeBoundsFn, planeIntersectFn, planeOccludedFn);
   }
   if (!quads->quadNormal.empty()) {
     RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_QUAD);
@@ -379,11 +383,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     }
     for (size_t q = 0; q < quads->quadNormal.size(); ++q)
       for (unsigned k = 0; k < 4; ++k) ib[4 * q + k] = static_cast<unsigned>(4 * q + k);
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(im.scene, g);
-    rtcReleaseGeometry(g);
-    if (im.records.size() <= id) im.records.resize(id + 1);
-    im.records[id] = std::move(quads);
+    attach(im.scene, im.records, g, std::move(quads));
   }
 
   rtcCommitScene(im.scene);

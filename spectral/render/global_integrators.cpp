@@ -23,9 +23,8 @@ std::unique_ptr<Integrator<N>> makeGlobalIntegrator(const Scene& scene, const Em
   return nullptr;
 }
 
-template std::unique_ptr<Integrator<1>> makeGlobalIntegrator<1>(const Scene&, const EmbreeScene&, const SkipOptions&);
-template std::unique_ptr<Integrator<4>> makeGlobalIntegrator<4>(const Scene&, const EmbreeScene&, const SkipOptions&);
-template std::unique_ptr<Integrator<8>> makeGlobalIntegrator<8>(const Scene&, const EmbreeScene&, const SkipOptions&);
-template std::unique_ptr<Integrator<16>> makeGlobalIntegrator<16>(const Scene&, const EmbreeScene&, const SkipOptions&);
+#define SPECTRAL_DETAIL_INSTANTIATE_GLOBAL(a, n) \
+  template std::unique_ptr<Integrator<n>> makeGlobalIntegrator<n>(const Scene&, const EmbreeScene&, const SkipOptions&);
+SPECTRAL_FOR_SHADING_COUNTS(SPECTRAL_DETAIL_INSTANTIATE_GLOBAL, _)
 
 }  // namespace spectral

@@ -1,10 +1,11 @@
-// The integrators of the global models and of transmission (issue 3), chosen by the scene's
+// The integrators of the global models and of transmission, chosen by the scene's
 // render.algorithm: "whitted" (whitted_integrator.h), "hall" (hall_integrator.h), and "local"
 // with transmitting materials (local_transparency_integrator.h). integrator_factory.cpp asks
 // here first; nullptr means the plain local integrator serves the scene.
 #pragma once
 #include <memory>
 
+#include "../core/wavelength_counts.h"
 #include "../scene/scene.h"
 #include "embree_scene.h"
 #include "integrator.h"
@@ -20,9 +21,9 @@ std::unique_ptr<Integrator<N>> makeGlobalIntegrator(const Scene& scene, const Em
 // Whether any material transmits (k_t ≠ 0).
 bool sceneTransmits(const Scene& scene);
 
-extern template std::unique_ptr<Integrator<1>> makeGlobalIntegrator<1>(const Scene&, const EmbreeScene&, const SkipOptions&);
-extern template std::unique_ptr<Integrator<4>> makeGlobalIntegrator<4>(const Scene&, const EmbreeScene&, const SkipOptions&);
-extern template std::unique_ptr<Integrator<8>> makeGlobalIntegrator<8>(const Scene&, const EmbreeScene&, const SkipOptions&);
-extern template std::unique_ptr<Integrator<16>> makeGlobalIntegrator<16>(const Scene&, const EmbreeScene&, const SkipOptions&);
+#define SPECTRAL_DETAIL_DECLARE_GLOBAL(a, n) \
+  extern template std::unique_ptr<Integrator<n>> makeGlobalIntegrator<n>(const Scene&, const EmbreeScene&, const SkipOptions&);
+SPECTRAL_FOR_SHADING_COUNTS(SPECTRAL_DETAIL_DECLARE_GLOBAL, _)
+#undef SPECTRAL_DETAIL_DECLARE_GLOBAL
 
 }  // namespace spectral

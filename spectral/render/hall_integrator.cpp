@@ -77,9 +77,6 @@ HallIntegrator<N>::HallIntegrator(const Scene& scene, const EmbreeScene& geometr
 template <int N>
 SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, const typename RecursiveTracer<N>::Branch& b,
                                                Sampler& sampler, RayCounters& counters) const {
-  using Arrival = typename RecursiveTracer<N>::Arrival;
-  using Branch = typename RecursiveTracer<N>::Branch;
-  using Refraction = typename RecursiveTracer<N>::Refraction;
   const auto sh = this->beginShading(ray, hit, b, counters);
   const auto& s = sh.s;
   const SurfaceCoefficients<N>& c = sh.c;
@@ -98,9 +95,9 @@ SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, c
   const bool mirror = !c.ks.isZero();
   const SampledSpectrum<N> Rf =
       mirror || transmits ? reflectance(s.cosEta(), s.nView, s.nFar, mat, b.wl) : SampledSpectrum<N>(0.0f);
-  Branch same = b;
+  auto same = b;  // the reflected branch: same media and wavelengths
   same.depth = b.depth + 1;
-  Arrival ar;
+  typename HallIntegrator::Arrival ar;
   if (mirror && this->spawn(this->reflectedRay(s), same, c.ks * Rf, false, false, sampler, counters, ar))
     L += hallReflected(c.ks, Rf, this->filterROf(ar.medium, b.wl), ar.distance, ar.L);
 
@@ -108,7 +105,7 @@ SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, c
 
   const bool tryRefraction = transmits || !this->skip_.transmission;
   if (!tryRefraction) return L;
-  std::array<Refraction, N> rf;
+  std::array<typename HallIntegrator::Refraction, N> rf;
   const int nrf = this->refractions(s, b, rf);
   if (transmits && nrf > 0 && rf[0].split) ++counters.heroSplits;
   const SampledSpectrum<N> Tf = fresnelTransmittance(Rf);
@@ -121,9 +118,6 @@ SampledSpectrum<N> HallIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit, c
   return L;
 }
 
-template class HallIntegrator<1>;
-template class HallIntegrator<4>;
-template class HallIntegrator<8>;
-template class HallIntegrator<16>;
+SPECTRAL_INSTANTIATE_SHADING(HallIntegrator)
 
 }  // namespace spectral

@@ -23,9 +23,6 @@ class HallIntegrator : public RecursiveTracer<N> {
                               Sampler& sampler, RayCounters& counters) const override;
 };
 
-extern template class HallIntegrator<1>;
-extern template class HallIntegrator<4>;
-extern template class HallIntegrator<8>;
-extern template class HallIntegrator<16>;
+SPECTRAL_DECLARE_SHADING(HallIntegrator)
 
 }  // namespace spectral

@@ -1,6 +1,6 @@
 // What every integrator of the ray-traced path provides: the radiance arriving along a ray at
 // the sampled wavelengths. The renderer owns pixels, samples and the film; integrators own
-// the illumination (local now; Whitted and Hall build on the same interface).
+// the illumination (local, Whitted, Hall: scene_integrator.h).
 #pragma once
 #include <cstdint>
 

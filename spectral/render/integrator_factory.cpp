@@ -2,7 +2,6 @@
 
 #include "global_integrators.h"
 #include "local_integrator.h"
-#include "reduced_integrator.h"
 #include "scene_analysis.h"
 
 namespace spectral {
@@ -18,19 +17,22 @@ std::unique_ptr<Integrator<N>> makeFullIntegrator(const Scene& scene, const Embr
 }  // namespace
 
 template <int N>
-std::unique_ptr<Integrator<N>> makeIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip) {
+IntegratorChoice<N> chooseIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip) {
+  IntegratorChoice<N> c;
   if (skip.reduceWavelengths) {
     if (auto red = spectralReduction(scene)) {
       auto reduced = std::make_unique<Scene>(std::move(red->scene));
       auto inner = makeFullIntegrator<1>(*reduced, geometry, skip);
-      return std::make_unique<ReducedIntegrator<N>>(std::move(reduced), std::move(red->shape), std::move(inner));
+      c.reduced = std::make_unique<ReducedIntegrator<N>>(std::move(reduced), std::move(red->shape), std::move(inner));
+      return c;
     }
   }
-  return makeFullIntegrator<N>(scene, geometry, skip);
+  c.full = makeFullIntegrator<N>(scene, geometry, skip);
+  return c;
 }
 
-template std::unique_ptr<Integrator<4>> makeIntegrator<4>(const Scene&, const EmbreeScene&, const SkipOptions&);
-template std::unique_ptr<Integrator<8>> makeIntegrator<8>(const Scene&, const EmbreeScene&, const SkipOptions&);
-template std::unique_ptr<Integrator<16>> makeIntegrator<16>(const Scene&, const EmbreeScene&, const SkipOptions&);
+#define SPECTRAL_DETAIL_INSTANTIATE_CHOICE(a, n) \
+  template IntegratorChoice<n> chooseIntegrator<n>(const Scene&, const EmbreeScene&, const SkipOptions&);
+SPECTRAL_FOR_COUNTS(SPECTRAL_DETAIL_INSTANTIATE_CHOICE, _)
 
 }  // namespace spectral

@@ -1,22 +1,40 @@
 // The integrator the renderer uses for a scene: one place that chooses (the global models add
-// their choice here), and that applies the wavelength reduction of scene_analysis.h.
+// their choice in global_integrators.h), and that applies the wavelength reduction of
+// scene_analysis.h.
 #pragma once
 #include <memory>
 
+#include "../core/wavelength_counts.h"
 #include "../scene/scene.h"
 #include "embree_scene.h"
 #include "integrator.h"
+#include "reduced_integrator.h"
 #include "skip_options.h"
 
 namespace spectral {
 
+// Exactly one of the two is set: `reduced` for a spectrally separable scene (shaded at one
+// wavelength, its samples L₁·S(λ)), `full` otherwise. The renderer asks which, instead of
+// guessing from the integrator's type.
+template <int N>
+struct IntegratorChoice {
+  std::unique_ptr<Integrator<N>> full;
+  std::unique_ptr<ReducedIntegrator<N>> reduced;
+
+  const Integrator<N>& integrator() const {
+    if (reduced) return *reduced;
+    return *full;
+  }
+};
+
 // Throws std::invalid_argument for a scene no integrator can render. Scene and geometry must
 // outlive the integrator.
 template <int N>
-std::unique_ptr<Integrator<N>> makeIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip);
+IntegratorChoice<N> chooseIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip);
 
-extern template std::unique_ptr<Integrator<4>> makeIntegrator<4>(const Scene&, const EmbreeScene&, const SkipOptions&);
-extern template std::unique_ptr<Integrator<8>> makeIntegrator<8>(const Scene&, const EmbreeScene&, const SkipOptions&);
-extern template std::unique_ptr<Integrator<16>> makeIntegrator<16>(const Scene&, const EmbreeScene&, const SkipOptions&);
+#define SPECTRAL_DETAIL_DECLARE_CHOICE(a, n) \
+  extern template IntegratorChoice<n> chooseIntegrator<n>(const Scene&, const EmbreeScene&, const SkipOptions&);
+SPECTRAL_FOR_COUNTS(SPECTRAL_DETAIL_DECLARE_CHOICE, _)
+#undef SPECTRAL_DETAIL_DECLARE_CHOICE
 
 }  // namespace spectral

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "../models/fog.h"
 #include "../models/local_model.h"
 #include "../models/shading_context.h"
 #include "../models/surface_coefficients.h"
@@ -16,13 +15,13 @@ namespace {
 // The local model of one material as the light loop's term.
 template <int N>
 struct LocalTerm {
-  LocalModel model;
+  const LocalModel& model;
   const SurfaceCoefficients<N>& c;
   SampledSpectrum<N> direct(const ShadingContext& lc, const LightSpectra<N>& l) const {
     return localLightTerm(model, c, lc, l);
   }
   SampledSpectrum<N> unshadowed(const LightSpectra<N>& l) const { return localLightAmbient(model, c, l); }
-  bool hasUnshadowed() const { return model == LocalModel::OpenGL; }
+  bool hasUnshadowed() const { return hasLightAmbient(model); }
   bool wantsOpenGLColors() const { return usesOpenGLColors(model); }
 };
 
@@ -30,26 +29,16 @@ struct LocalTerm {
 
 template <int N>
 LocalIntegrator<N>::LocalIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip)
-    : scene_(scene), geometry_(geometry), skip_(skip), lights_(LightSet::make(scene)) {
-  fogActive_ = scene.fog.has_value() && (!skip.fog || fogIsActive(*scene.fog));
-}
-
-template <int N>
-SampledSpectrum<N> LocalIntegrator<N>::fog(const SampledSpectrum<N>& L, float l, const SampledWavelengths<N>& w,
-                                           RayCounters& counters) const {
-  if (!fogActive_) return L;
-  ++counters.fogBlends;
-  return applyFog(L, scene_.fog->color.sample(w), fogWeight(*scene_.fog, l));
-}
+    : SceneIntegrator<N>(scene, geometry, skip) {}
 
 template <int N>
 SampledSpectrum<N> LocalIntegrator<N>::Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                                           RayCounters& counters) const {
   Hit hit;
   if (!geometry_.intersect(ray, hit))
-    return fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), w, counters);
+    return this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), w, counters);
   const SampledSpectrum<N> L = shade(ray, hit, w, sampler, counters);
-  return fog(L, hit.t * ray.dir.length(), w, counters);
+  return this->fog(L, hit.t * ray.dir.length(), w, counters);
 }
 
 template <int N>
@@ -89,9 +78,6 @@ SampledSpectrum<N> LocalIntegrator<N>::shade(const Ray& ray, const Hit& hit, con
   return L;
 }
 
-template class LocalIntegrator<1>;
-template class LocalIntegrator<4>;
-template class LocalIntegrator<8>;
-template class LocalIntegrator<16>;
+SPECTRAL_INSTANTIATE_SHADING(LocalIntegrator)
 
 }  // namespace spectral

@@ -1,4 +1,4 @@
-// Direct lighting with the local models (MODELS.md, "Local models"): at the first hit,
+// Direct lighting with the local models (spectral/models/README.md, "Local models"): at the first hit,
 //   L = L_e + k_a·E_a + Σ_j Σ_samples V·factor·{L_diffus,j + L_rspek,j}  (+ OpenGL's C_La,j),
 // E_a the sum of the ambient lights, V ∈ {0, 1} the shadow ray's verdict (a point in shadow
 // keeps its ambient and emitted light), factor the light sample's f(r)·s (light_sources.h).
@@ -7,16 +7,13 @@
 #pragma once
 #include <vector>
 
-#include "../scene/scene.h"
-#include "direct_lighting.h"
-#include "embree_scene.h"
-#include "integrator.h"
-#include "skip_options.h"
+#include "../core/wavelength_counts.h"
+#include "scene_integrator.h"
 
 namespace spectral {
 
 template <int N>
-class LocalIntegrator : public Integrator<N> {
+class LocalIntegrator : public SceneIntegrator<N> {
  public:
   // Scene and geometry must outlive the integrator.
   LocalIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip = {});
@@ -32,24 +29,14 @@ class LocalIntegrator : public Integrator<N> {
   SampledSpectrum<N> shade(const Ray& ray, const Hit& hit, const SampledWavelengths<N>& w,
                            RayCounters& counters) const;
 
-  // Fog over a distance l from the viewer (+∞ for a ray that hit nothing); L unchanged when the
-  // scene has no fog or (with the fog skip) one that changes nothing.
-  SampledSpectrum<N> fog(const SampledSpectrum<N>& L, float l, const SampledWavelengths<N>& w,
-                         RayCounters& counters) const;
-
-  const LightSet& lights() const { return lights_; }
 
  private:
-  const Scene& scene_;
-  const EmbreeScene& geometry_;
-  SkipOptions skip_;
-  LightSet lights_;
-  bool fogActive_ = false;
+  using SceneIntegrator<N>::scene_;
+  using SceneIntegrator<N>::geometry_;
+  using SceneIntegrator<N>::skip_;
+  using SceneIntegrator<N>::lights_;
 };
 
-extern template class LocalIntegrator<1>;
-extern template class LocalIntegrator<4>;
-extern template class LocalIntegrator<8>;
-extern template class LocalIntegrator<16>;
+SPECTRAL_DECLARE_SHADING(LocalIntegrator)
 
 }  // namespace spectral

@@ -44,9 +44,6 @@ SampledSpectrum<N> LocalTransparencyIntegrator<N>::shadeHit(const Ray& ray, cons
   return L;
 }
 
-template class LocalTransparencyIntegrator<1>;
-template class LocalTransparencyIntegrator<4>;
-template class LocalTransparencyIntegrator<8>;
-template class LocalTransparencyIntegrator<16>;
+SPECTRAL_INSTANTIATE_SHADING(LocalTransparencyIntegrator)
 
 }  // namespace spectral

@@ -27,9 +27,6 @@ class LocalTransparencyIntegrator : public RecursiveTracer<N> {
   LocalIntegrator<N> local_;
 };
 
-extern template class LocalTransparencyIntegrator<1>;
-extern template class LocalTransparencyIntegrator<4>;
-extern template class LocalTransparencyIntegrator<8>;
-extern template class LocalTransparencyIntegrator<16>;
+SPECTRAL_DECLARE_SHADING(LocalTransparencyIntegrator)
 
 }  // namespace spectral

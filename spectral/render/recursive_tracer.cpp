@@ -6,7 +6,6 @@
 
 #include "../models/ambient.h"
 #include "../models/beer.h"
-#include "../models/fog.h"
 #include "../models/refraction.h"
 #include "../models/shading_context.h"
 #include "../models/transparency.h"
@@ -28,15 +27,10 @@ bool refractedDirection(const Imath::V3f& A, const Imath::V3f& Ns, const Imath::
 
 template <int N>
 RecursiveTracer<N>::RecursiveTracer(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip)
-    : scene_(scene),
-      geometry_(geometry),
-      skip_(skip),
-      lights_(LightSet::make(scene)),
+    : SceneIntegrator<N>(scene, geometry, skip),
       maxDepth_(scene.render.maxDepth),
       threshold_(scene.render.threshold),
-      dispersion_(scene.render.dispersion) {
-  fogActive_ = scene.fog.has_value() && (!skip.fog || fogIsActive(*scene.fog));
-}
+      dispersion_(scene.render.dispersion) {}
 
 template <int N>
 SampledSpectrum<N> RecursiveTracer<N>::Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
@@ -44,9 +38,7 @@ SampledSpectrum<N> RecursiveTracer<N>::Li(const Ray& ray, const SampledWavelengt
   Branch b;
   b.wl = w;
   const Arrival a = trace(ray, b, sampler, counters);
-  if (!fogActive_) return a.L;
-  ++counters.fogBlends;
-  return applyFog(a.L, scene_.fog->color.sample(w), fogWeight(*scene_.fog, a.distance));
+  return this->fog(a.L, a.distance, w, counters);
 }
 
 template <int N>
@@ -295,9 +287,6 @@ typename RecursiveTracer<N>::Shading RecursiveTracer<N>::beginShading(const Ray&
   return sh;
 }
 
-template class RecursiveTracer<1>;
-template class RecursiveTracer<4>;
-template class RecursiveTracer<8>;
-template class RecursiveTracer<16>;
+SPECTRAL_INSTANTIATE_SHADING(RecursiveTracer)
 
 }  // namespace spectral

@@ -62,18 +62,18 @@
 #include "../core/wavelengths.h"
 #include "../models/surface_coefficients.h"
 #include "../scene/scene.h"
+#include "../core/wavelength_counts.h"
 #include "direct_lighting.h"
 #include "embree_scene.h"
-#include "integrator.h"
 #include "medium_stack.h"
 #include "ray.h"
 #include "sampler.h"
-#include "skip_options.h"
+#include "scene_integrator.h"
 
 namespace spectral {
 
 template <int N>
-class RecursiveTracer : public Integrator<N> {
+class RecursiveTracer : public SceneIntegrator<N> {
  public:
   // One branch of the ray tree.
   struct Branch {
@@ -111,8 +111,6 @@ class RecursiveTracer : public Integrator<N> {
   // when nothing is hit, or after maxVertices. For tests (a prism's deviation, total reflection).
   std::vector<ChainVertex> transmittedChain(const Ray& ray, const SampledWavelengths<N>& w, int lane,
                                             int maxVertices) const;
-
-  const SkipOptions& skip() const { return skip_; }
 
  protected:
   // Scene and geometry must outlive the tracer.
@@ -197,19 +195,15 @@ class RecursiveTracer : public Integrator<N> {
     return sumDirectLighting<N>(scene_, lights_, geometry_, p, wl, sampler, counters, skip_, term);
   }
 
-  const Scene& scene_;
-  const EmbreeScene& geometry_;
-  SkipOptions skip_;
-  LightSet lights_;
+  using SceneIntegrator<N>::scene_;
+  using SceneIntegrator<N>::geometry_;
+  using SceneIntegrator<N>::skip_;
+  using SceneIntegrator<N>::lights_;
   int maxDepth_ = 5;
   float threshold_ = 1e-3f;
   DispersionMode dispersion_ = DispersionMode::Split;
-  bool fogActive_ = false;
 };
 
-extern template class RecursiveTracer<1>;
-extern template class RecursiveTracer<4>;
-extern template class RecursiveTracer<8>;
-extern template class RecursiveTracer<16>;
+SPECTRAL_DECLARE_SHADING(RecursiveTracer)
 
 }  // namespace spectral

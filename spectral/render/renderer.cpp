@@ -1,7 +1,5 @@
 #include "renderer.h"
 
-#include "reduced_integrator.h"
-
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -19,10 +17,12 @@
 #include <numeric>
 #include <vector>
 #include <stdexcept>
+#include <variant>
 
 #include "camera.h"
 #include "pixel_filter.h"
 #include "embree_scene.h"
+#include "../core/wavelength_counts.h"
 #include "integrator_factory.h"
 #include "sampler.h"
 
@@ -101,10 +101,21 @@ RenderOptions RenderOptions::fromScene(const RenderSettings& s) {
   return o;
 }
 
+// The integrator of each supported N; the one for the options' N is set.
+#define SPECTRAL_DETAIL_CHOICE(a, n) , IntegratorChoice<n>
+struct Renderer::Integrators {
+  std::variant<std::monostate SPECTRAL_FOR_COUNTS(SPECTRAL_DETAIL_CHOICE, _)> choice;
+};
+#undef SPECTRAL_DETAIL_CHOICE
+
+namespace {
+std::string unsupportedCount(int n) {
+  return fmt::format("render: wavelengths must be {}, got {}", supportedWavelengthCountsText(), n);
+}
+}  // namespace
+
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), opt_(options) {
-  if (std::find(kSupportedWavelengthCounts.begin(), kSupportedWavelengthCounts.end(), opt_.wavelengths) ==
-      kSupportedWavelengthCounts.end())
-    throw std::invalid_argument(fmt::format("render: wavelengths must be 4, 8 or 16, got {}", opt_.wavelengths));
+  if (!isSupportedWavelengthCount(opt_.wavelengths)) throw std::invalid_argument(unsupportedCount(opt_.wavelengths));
   if (opt_.spp < 1) throw std::invalid_argument(fmt::format("render: spp must be at least 1, got {}", opt_.spp));
   if (opt_.threads < 0)
     throw std::invalid_argument(fmt::format("render: threads must be 0 (all) or positive, got {}", opt_.threads));
@@ -115,28 +126,18 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
   camera_ = std::make_unique<PinholeCamera>(scene.camera);
   filter_ = std::make_unique<PixelFilter>(opt_.filter);
   geometry_ = std::make_unique<EmbreeScene>(scene);
+  integrators_ = std::make_unique<Integrators>();
   // Constructing the integrator checks the scene now, before any pixel is rendered.
-  switch (opt_.wavelengths) {
-    case 4: integrator4_ = makeIntegrator<4>(scene_, *geometry_, opt_.skip); break;
-    case 8: integrator8_ = makeIntegrator<8>(scene_, *geometry_, opt_.skip); break;
-    case 16: integrator16_ = makeIntegrator<16>(scene_, *geometry_, opt_.skip); break;
-  }
   const Spectrum* shape = nullptr;
-  if (auto* r = dynamic_cast<const ReducedIntegrator<4>*>(integrator4_.get())) shape = &r->shape();
-  if (auto* r = dynamic_cast<const ReducedIntegrator<8>*>(integrator8_.get())) shape = &r->shape();
-  if (auto* r = dynamic_cast<const ReducedIntegrator<16>*>(integrator16_.get())) shape = &r->shape();
+  withWavelengthCount(opt_.wavelengths, [&](auto n) {
+    auto& c = integrators_->choice.emplace<IntegratorChoice<n>>(chooseIntegrator<n>(scene_, *geometry_, opt_.skip));
+    if (c.reduced) shape = &c.reduced->shape();
+  });
   if (shape) {
     const Imath::V3d xyz = CmfLookup(opt_.observer).integral(*shape);
     separableXyz_ = Imath::V3f(static_cast<float>(xyz.x), static_cast<float>(xyz.y), static_cast<float>(xyz.z));
   }
 }
-
-template <>
-const Integrator<4>& Renderer::integrator<4>() const { return *integrator4_; }
-template <>
-const Integrator<8>& Renderer::integrator<8>() const { return *integrator8_; }
-template <>
-const Integrator<16>& Renderer::integrator<16>() const { return *integrator16_; }
 
 Renderer::~Renderer() = default;
 
@@ -207,8 +208,9 @@ void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Pre
 }  // namespace
 
 template <int N>
-RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film, int x0, int y0, int x1,
+RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& film, int x0, int y0, int x1,
                                     int y1) const {
+  const Integrator<N>& integrator = choice.integrator();
   RayCounters counters;
   const float invSpp = 1.0f / static_cast<float>(opt_.spp);
   const PixelStrata strata(opt_.spp);
@@ -216,7 +218,7 @@ RayCounters Renderer::renderRegionN(const Integrator<N>& integrator, Film& film,
   const auto spp = static_cast<std::uint64_t>(opt_.spp);
   // A spectrally separable scene (the wavelength skip): every sample is L₁·S(λ), and the film
   // gets its exact colour L₁·∫S·cmf dλ; the spectral bins still take the sampled values.
-  const auto* reduced = separableXyz_ ? dynamic_cast<const ReducedIntegrator<N>*>(&integrator) : nullptr;
+  const ReducedIntegrator<N>* reduced = choice.reduced.get();
   const bool bins = film.options().spectralBins > 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
@@ -270,17 +272,16 @@ RayCounters Renderer::renderRegion(Film& film, int x0, int y0, int x1, int y1) c
   x1 = std::min(x1, film.width());
   y1 = std::min(y1, film.height());
   FtzDazScope ftz;
-  switch (opt_.wavelengths) {
-    case 4: return renderRegionN<4>(integrator<4>(), film, x0, y0, x1, y1);
-    case 8: return renderRegionN<8>(integrator<8>(), film, x0, y0, x1, y1);
-    case 16: return renderRegionN<16>(integrator<16>(), film, x0, y0, x1, y1);
-  }
-  throw std::invalid_argument(fmt::format("render: wavelengths must be 4, 8 or 16, got {}", opt_.wavelengths));
+  return std::visit(
+      [&](const auto& c) -> RayCounters {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
+        else return renderRegionN(c, film, x0, y0, x1, y1);
+      },
+      integrators_->choice);
 }
 
 template <int N>
-void Renderer::renderN(Film& film) {
-  const Integrator<N>& integ = integrator<N>();
+void Renderer::renderN(const IntegratorChoice<N>& integ, Film& film) {
   // A filter that reaches beyond the pixel makes tiles write into their neighbours' pixels. The
   // tiles are then rendered in four passes by the parity of their column and row: tiles of one
   // pass are at least one tile apart, and a tile is at least 2·⌈r⌉ + 1 pixels wide, so no two
@@ -308,7 +309,7 @@ void Renderer::renderN(Film& film) {
         for (size_t i = r.begin(); i != r.end(); ++i) {
           const int t = pass[i];
           const int x0 = (t % tilesX) * ts, y0 = (t / tilesX) * ts;
-          local += renderRegionN<N>(integ, film, x0, y0, std::min(x0 + ts, film.width()),
+          local += renderRegionN(integ, film, x0, y0, std::min(x0 + ts, film.width()),
                                     std::min(y0 + ts, film.height()));
           progress.tick();
         }
@@ -323,12 +324,12 @@ void Renderer::renderN(Film& film) {
 Film Renderer::render() {
   Film film = makeFilm();
   const auto start = std::chrono::steady_clock::now();
-  switch (opt_.wavelengths) {
-    case 4: renderN<4>(film); break;
-    case 8: renderN<8>(film); break;
-    case 16: renderN<16>(film); break;
-    default: throw std::invalid_argument(fmt::format("render: wavelengths must be 4, 8 or 16, got {}", opt_.wavelengths));
-  }
+  std::visit(
+      [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
+        else renderN(c, film);
+      },
+      integrators_->choice);
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return film;
 }

@@ -1,5 +1,6 @@
-// The ray-traced renderer: camera rays over TBB tiles into a Film, with the local integrator.
-// N (wavelengths per ray) is chosen at run time among 4, 8, 16 and dispatched to a template.
+// The ray-traced renderer: camera rays over TBB tiles into a Film, with the scene's integrator.
+// N (wavelengths per ray) is chosen at run time among kSupportedWavelengthCounts
+// (wavelength_counts.h) and dispatched to a template.
 // Deterministic: pixel (x, y), sample s draws only from Sampler(seed, x, y, s), and each pixel
 // is written by one task, so the same options give the same image whatever the thread count.
 #pragma once
@@ -19,6 +20,8 @@ namespace spectral {
 class EmbreeScene;
 class PinholeCamera;
 class PixelFilter;
+template <int N>
+struct IntegratorChoice;
 
 enum class PixelSampling {
   Jitter,  // uniform over the pixel's square (box filter)
@@ -27,7 +30,7 @@ enum class PixelSampling {
 };
 
 struct RenderOptions {
-  int wavelengths = 8;  // N: 4, 8 or 16
+  int wavelengths = 8;  // N: one of kSupportedWavelengthCounts
   int spp = 16;         // samples per pixel, ≥ 1
   std::uint64_t seed = 1;
   int threads = 0;      // 0: all hardware threads
@@ -80,11 +83,9 @@ class Renderer {
 
  private:
   template <int N>
-  void renderN(Film& film);
+  void renderN(const IntegratorChoice<N>& integrator, Film& film);
   template <int N>
-  const Integrator<N>& integrator() const;
-  template <int N>
-  RayCounters renderRegionN(const Integrator<N>& integrator, Film& film, int x0, int y0, int x1, int y1) const;
+  RayCounters renderRegionN(const IntegratorChoice<N>& integrator, Film& film, int x0, int y0, int x1, int y1) const;
 
   const Scene& scene_;
   RenderOptions opt_;
@@ -92,11 +93,10 @@ class Renderer {
   std::unique_ptr<PinholeCamera> camera_;
   std::unique_ptr<PixelFilter> filter_;
   // The integrator for options().wavelengths (integrator_factory.h), built once.
-  std::unique_ptr<Integrator<4>> integrator4_;
-  std::unique_ptr<Integrator<8>> integrator8_;
-  std::unique_ptr<Integrator<16>> integrator16_;
-  // A spectrally separable scene (ReducedIntegrator): ∫S·cmf dλ of its emission shape S, the
-  // exact colour of a sample per unit of its radiance L₁; computed once.
+  struct Integrators;
+  std::unique_ptr<Integrators> integrators_;
+  // A spectrally separable scene (IntegratorChoice::reduced): ∫S·cmf dλ of its emission shape S,
+  // the exact colour of a sample per unit of its radiance L₁; computed once.
   std::optional<Imath::V3f> separableXyz_;
   RenderStats stats_;
 };

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <map>
 
-#include "../models/area_light.h"
 #include "../models/fog.h"
 #include "../models/local_model.h"
 #include "global_analysis.h"
@@ -58,18 +57,6 @@ std::string counted(const std::map<std::string, int>& m) {
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 
-const char* lightTypeName(LightType t) {
-  switch (t) {
-    case LightType::Ambient: return "ambient";
-    case LightType::Point: return "point";
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-    case LightType::Goniometric: return "goniometric";
-    case LightType::Area: return "area";
-  }
-  return "?";
-}
-
 }  // namespace
 
 std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::string* whyNot) {
@@ -109,9 +96,9 @@ std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::stri
   std::vector<std::pair<Spectrum*, std::string>> emitted;
   for (Light& l : s.lights) {
     emitted.emplace_back(&l.intensity, fmt::format("light '{}'", l.name));
-    emitted.emplace_back(&l.glAmbient, fmt::format("light '{}' (OpenGL ambient)", l.name));
-    if (l.glDiffuse) emitted.emplace_back(&*l.glDiffuse, fmt::format("light '{}' (OpenGL diffuse)", l.name));
-    if (l.glSpecular) emitted.emplace_back(&*l.glSpecular, fmt::format("light '{}' (OpenGL specular)", l.name));
+    emitted.emplace_back(&l.opengl.ambient, fmt::format("light '{}' (OpenGL ambient)", l.name));
+    if (l.opengl.diffuse) emitted.emplace_back(&*l.opengl.diffuse, fmt::format("light '{}' (OpenGL diffuse)", l.name));
+    if (l.opengl.specular) emitted.emplace_back(&*l.opengl.specular, fmt::format("light '{}' (OpenGL specular)", l.name));
   }
   for (Material& m : s.materials) emitted.emplace_back(&m.emission, fmt::format("material '{}' (emission)", m.name));
   if (s.fog) emitted.emplace_back(&s.fog->color, "the fog colour");
@@ -155,12 +142,12 @@ SceneAnalysis analyseScene(const Scene& scene) {
   }
   int spots = 0, gonio = 0, area = 0, cutoffable = 0;
   for (const Light& l : scene.lights) {
-    ++lights[lightTypeName(l.type)];
-    if (l.type != LightType::Ambient) ++a.directLights;
-    if (l.type == LightType::Spot) ++spots;
-    if (l.type == LightType::Goniometric) ++gonio;
-    if (l.type == LightType::Area) ++area, a.areaSamples += areaLightGrid(l.samples).count();
-    if (l.type != LightType::Ambient && l.type != LightType::Directional) ++cutoffable;
+    ++lights[lightTypeName(l)];
+    if (lightSampleCount(l) > 0) ++a.directLights;
+    if (l.is<SpotLight>()) ++spots;
+    if (l.is<GoniometricLight>()) ++gonio;
+    if (lightIsExtended(l)) ++area, a.areaSamples += lightSampleCount(l);
+    if (lightFadesWithDistance(l)) ++cutoffable;
   }
   a.models.push_back(counted(models));
   a.lights.push_back(counted(lights));
@@ -221,36 +208,14 @@ std::string formatAnalysis(const Scene& scene, const SceneAnalysis& a) {
                      scene.render.spp, scene.render.wavelengths);
   out += "materials:\n";
   for (const Material& m : scene.materials) {
-    std::string extra;
-    if (m.model == LocalModel::Blinn) {
-      static const char* names[] = {"gaussian", "beckmann", "trowbridge-reitz"};
-      extra = fmt::format(", D = {} (m = {}), F from {}", names[static_cast<int>(m.distribution)], m.roughness,
-                          m.hasIor ? m.ior.describe() : "no IOR");
-    }
+    std::string extra = std::visit([&](const auto& model) { return model.describe(m); }, m.model);
     if (m.kdTexture) extra += m.kdTexture->kind == SurfaceTexture::Kind::Image ? ", k_d image texture" : ", k_d checker";
     if (m.kaTexture) extra += m.kaTexture->kind == SurfaceTexture::Kind::Image ? ", k_a image texture" : ", k_a checker";
     out += fmt::format("  {}: {}{}\n", m.name, localModelName(m.model), extra);
   }
   out += "lights:\n";
-  for (const Light& l : scene.lights) {
-    std::string extra;
-    switch (l.type) {
-      case LightType::Spot: extra = fmt::format(", α = {}°, c_s = {}", l.spotAngleDeg, l.spotExponent); break;
-      case LightType::Goniometric:
-        extra = fmt::format(", table {} ({} × {} angles, peak {})", l.goniometric ? l.goniometric->source : "?",
-                            l.goniometric ? l.goniometric->vertical.size() : 0, l.goniometric ? l.goniometric->horizontal.size() : 0,
-                            l.goniometric ? l.goniometric->maxValue : 0.0f);
-        break;
-      case LightType::Area: {
-        const auto g = areaLightGrid(l.samples);
-        extra = fmt::format(", {} {} samples ({} × {})", l.areaShape == AreaLightShape::Quad ? "quad" : "disc", g.count(), g.cols,
-                            g.rows);
-        break;
-      }
-      default: break;
-    }
-    out += fmt::format("  {}: {}, {}{}\n", l.name, lightTypeName(l.type), l.intensity.describe(), extra);
-  }
+  for (const Light& l : scene.lights)
+    out += fmt::format("  {}: {}, {}{}\n", l.name, lightTypeName(l), l.intensity.describe(), describeLight(l));
   out += "uses:\n";
   for (const auto& u : a.uses) out += "  " + u + "\n";
   out += "the renderer skips:\n";

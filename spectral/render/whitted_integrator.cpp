@@ -27,9 +27,6 @@ template <int N>
 SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit,
                                                   const typename RecursiveTracer<N>::Branch& b, Sampler& sampler,
                                                   RayCounters& counters) const {
-  using Arrival = typename RecursiveTracer<N>::Arrival;
-  using Branch = typename RecursiveTracer<N>::Branch;
-  using Refraction = typename RecursiveTracer<N>::Refraction;
   const auto sh = this->beginShading(ray, hit, b, counters);
   const auto& s = sh.s;
   const SurfaceCoefficients<N>& c = sh.c;
@@ -40,9 +37,9 @@ SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit
 
   const bool transmits = o.transmits();
   const bool mirror = !c.ks.isZero();
-  Branch same = b;
+  auto same = b;  // the reflected branch: same media and wavelengths
   same.depth = b.depth + 1;
-  Arrival ar;
+  typename WhittedIntegrator::Arrival ar;
 
   if (transmits && o.transparency != TransparencyMode::None) {
     if (mirror && this->spawn(this->reflectedRay(s), same, c.ks, false, false, sampler, counters, ar)) L += c.ks * ar.L;
@@ -51,7 +48,7 @@ SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit
 
   // The refracted rays (or, with the transmission skip off, a zero-weight one from every surface).
   const bool tryRefraction = transmits || !this->skip_.transmission;
-  std::array<Refraction, N> rf;
+  std::array<typename WhittedIntegrator::Refraction, N> rf;
   const int nrf = tryRefraction ? this->refractions(s, b, rf) : 0;
   if (transmits && nrf > 0 && rf[0].split) ++counters.heroSplits;
   const SampledSpectrum<N> kt = transmits ? o.kt.sample(b.wl) : SampledSpectrum<N>(0.0f);
@@ -73,9 +70,6 @@ SampledSpectrum<N> WhittedIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit
   return L + whittedSpecular(c.ks, Lr, kt, Lt);
 }
 
-template class WhittedIntegrator<1>;
-template class WhittedIntegrator<4>;
-template class WhittedIntegrator<8>;
-template class WhittedIntegrator<16>;
+SPECTRAL_INSTANTIATE_SHADING(WhittedIntegrator)
 
 }  // namespace spectral

@@ -24,9 +24,6 @@ class WhittedIntegrator : public RecursiveTracer<N> {
                               Sampler& sampler, RayCounters& counters) const override;
 };
 
-extern template class WhittedIntegrator<1>;
-extern template class WhittedIntegrator<4>;
-extern template class WhittedIntegrator<8>;
-extern template class WhittedIntegrator<16>;
+SPECTRAL_DECLARE_SHADING(WhittedIntegrator)
 
 }  // namespace spectral

@@ -1,7 +1,7 @@
 // The top-level "fog" block (FORMAT.md, "Fog"): colour I_N(λ), near and far distances, k_min, k_max.
 #include <fmt/format.h>
 
-#include "scene_parts.h"
+#include "part_parsers.h"
 
 namespace spectral {
 

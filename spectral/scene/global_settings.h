@@ -1,6 +1,6 @@
 // The render settings of the global models and of antialiasing (FORMAT.md, "render"): which
 // algorithm renders the scene, the adaptive termination threshold, and the pixel reconstruction
-// filter. Parsed by render_global_keys.cpp.
+// filter. Parsed by render_algorithm_keys.cpp.
 #pragma once
 
 namespace spectral {

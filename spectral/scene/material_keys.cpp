@@ -4,8 +4,8 @@ namespace spectral {
 
 const std::vector<MaterialKeyGroup>& materialKeyGroups() {
   static const std::vector<MaterialKeyGroup> groups{
-      localModelMaterialKeys(),
-      globalModelMaterialKeys(),  // material_global_keys.cpp: transmission, media, transparency
+      reflectionMaterialKeys(),    // material_reflection_keys.cpp: local model, coefficients, index
+      transmissionMaterialKeys(),  // material_transmission_keys.cpp: transmission, media, transparency
   };
   return groups;
 }

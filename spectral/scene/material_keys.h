@@ -1,7 +1,7 @@
 // The keys a material may have, in groups: each group is parsed by its own function, in its own
 // file, so that the local models (k_a, k_d, k_s, m, model, ...) and the global models
 // (transmission, refraction, absorption, ...) extend the material without editing each other's
-// code. parseMaterial (scene_parts.h) accepts the union of all groups' keys (any other key is an
+// code. parseMaterial (part_parsers.h) accepts the union of all groups' keys (any other key is an
 // error with a suggestion), then calls every group's parser in order.
 #pragma once
 #include <string>
@@ -26,7 +26,7 @@ struct MaterialKeyGroup {
 const std::vector<MaterialKeyGroup>& materialKeyGroups();
 
 // The groups (each defined in its own file).
-MaterialKeyGroup localModelMaterialKeys();  // material_local_keys.cpp
-MaterialKeyGroup globalModelMaterialKeys();  // material_global_keys.cpp
+MaterialKeyGroup reflectionMaterialKeys();  // material_reflection_keys.cpp
+MaterialKeyGroup transmissionMaterialKeys();  // material_transmission_keys.cpp
 
 }  // namespace spectral

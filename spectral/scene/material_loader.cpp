@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "material_keys.h"
-#include "scene_parts.h"
+#include "part_parsers.h"
 
 namespace spectral {
 

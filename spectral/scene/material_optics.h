@@ -1,6 +1,6 @@
 // A material's transmission and interior medium: what the global models (Whitted, Hall) and the
 // transparency models read (MODELS.md, "Basic models", "Local models", "Global models"). Parsed by
-// the "transmission" key group (material_global_keys.cpp, FORMAT.md "Transmission and media").
+// the "transmission" key group (material_transmission_keys.cpp, FORMAT.md "Transmission and media").
 // The interface's index n(λ) is Material::ior (parsed with the local keys: the Fresnel term of
 // `blinn` and the refraction of the global models use the same index).
 #pragma once

@@ -12,9 +12,11 @@
 
 #include "../color/colorimetry.h"
 #include "../color/ior.h"
-#include "../core/goniometric_table.h"
 #include "../core/spectrum.h"
 #include "../core/wavelengths.h"
+#include "../models/lights/light.h"
+#include "../models/local/local_model.h"
+#include "comparison_settings.h"
 #include "global_settings.h"
 #include "material_optics.h"
 #include "surface_texture.h"
@@ -29,72 +31,23 @@ struct Camera {
   int width = 320, height = 240;
 };
 
-// Local illumination model of a material (MODELS.md, "Local models").
-enum class LocalModel { Lambert, Phong, BlinnPhong, Blinn, OpenGL };
-
-// The microfacet distribution D of the `blinn` (Torrance–Sparrow) model: Blinn's choices
-// (spectral/models/microfacet.h).
-enum class MicrofacetDistribution { Gaussian, Beckmann, TrowbridgeReitz };
-
 struct Material {
   std::string name;
-  LocalModel model = LocalModel::Phong;
+  LocalModel model = PhongModel{};  // its own parameters with it (models/local/local_model.h)
   Spectrum ka = Spectrum::constant(0.0f);  // ambient reflectance k_a(λ)
   Spectrum kd = Spectrum::constant(0.0f);  // diffuse reflectance k_d(λ)
   Spectrum ks = Spectrum::constant(0.0f);  // specular coefficient k_s(λ)
   float m = 1.0f;                          // specular exponent
   Spectrum emission = Spectrum::constant(0.0f);
-  // --- local models (issue 3) ---
   // k_a / k_d varying over the surface; when set they replace ka / kd, which then hold the
   // texture's mean for whatever needs one spectrum (exporters, `info`).
   std::shared_ptr<const SurfaceTexture> kaTexture, kdTexture;
-  // `blinn`: the facet distribution and its roughness (Gaussian: the angle scale in radians,
-  // Beckmann: the RMS slope, Trowbridge–Reitz: the ellipsoid eccentricity c3, all in (0, 1]
-  // for useful surfaces).
-  MicrofacetDistribution distribution = MicrofacetDistribution::Beckmann;
-  float roughness = 0.3f;
   // The interface's index of refraction n(λ) (dielectric) or n(λ) + ik(λ) (conductor, "metal"):
   // the Fresnel term F of `blinn`; the global models refract with it too.
   Ior ior;
   bool hasIor = false;  // whether the scene gave one
-  // --- global models (issue 3): transmission, interior medium, transparency (material_optics.h) ---
+  // Transmission, interior medium, transparency (material_optics.h).
   MaterialOptics optics;
-};
-
-enum class LightType { Ambient, Point, Directional, Spot, Goniometric, Area };
-enum class AreaLightShape { Quad, Disc };
-
-struct Light {
-  LightType type = LightType::Point;
-  std::string name;  // from the scene file, or "lights[i]"
-  Spectrum intensity = Spectrum::constant(0.0f);  // I_Lq(λ), or E_a(λ) for ambient
-  Vec3 position{0, 0, 0};
-  Vec3 direction{0, -1, 0};  // directional: direction the light travels; spot: main axis L_s
-  // f(r) = 1 / (c0·r² + c1·r + c2); the default [0, 0, 1] is no attenuation.
-  std::array<float, 3> attenuation{0.0f, 0.0f, 1.0f};
-  float spotExponent = 1.0f;    // c_s
-  float spotAngleDeg = 180.0f;  // α
-  // Goniometric: I_Lq(λ) × table(γ, C). `direction` is the table's axis (γ = 0°), `reference`
-  // the direction of its C = 0° half-plane (made perpendicular to the axis at load); C = 90°
-  // lies along direction × reference.
-  std::shared_ptr<const GoniometricTable> goniometric;
-  Vec3 reference{1, 0, 0};
-  // Area (soft shadows): a Lambertian emitter of exitance M(λ) = `intensity`, a quad (corner,
-  // edge1, edge2; it emits towards edge1 × edge2) or a disc (position, radius; it emits
-  // towards `direction`), sampled at `samples` stratified points per shading point.
-  AreaLightShape areaShape = AreaLightShape::Quad;
-  Vec3 corner{0, 0, 0}, edge1{1, 0, 0}, edge2{0, 0, 1};
-  float radius = 1.0f;
-  int samples = 16;
-  bool twoSided = false;
-  // The OpenGL model's per-light colours C_Lamb, C_Ldiff, C_Lspek (defaults: 0, I, I). Only
-  // materials with the `opengl` model use them; every other model sees I_Lq alone.
-  Spectrum glAmbient = Spectrum::constant(0.0f);
-  std::optional<Spectrum> glDiffuse, glSpecular;
-  float attenuationAt(float r) const {
-    const float d = attenuation[0] * r * r + attenuation[1] * r + attenuation[2];
-    return d > 0.0f ? 1.0f / d : 0.0f;
-  }
 };
 
 enum class ShapeType { Sphere, Plane, Quad, Mesh };
@@ -141,7 +94,7 @@ struct RenderSettings {
   // A light whose incidence at a point, f(r)·s·max_λ I(λ), is below this gets no shadow ray
   // there (scene_analysis.h); 0: only lights that cannot reach the point at all are skipped.
   float lightCutoff = 0.0f;
-  // --- global models and antialiasing (issue 3, global_settings.h) ---
+  // Global models and antialiasing (global_settings.h).
   GlobalAlgorithm algorithm = GlobalAlgorithm::Local;  // "local" | "whitted" | "hall"
   float threshold = kDefaultPathThreshold;              // adaptive termination of the ray tree
   PixelFilterSpec filter;                               // reconstruction filter (box 0.5 default)
@@ -165,8 +118,8 @@ struct Scene {
   RenderSettings render;
   std::optional<Fog> fog;
   std::map<std::string, Spectrum> spectra;  // named spectra from "spectra"
-  // The "compare" block as JSON text (agreement limits for compare run/suite), or "".
-  std::string compareJson;
+  // The "compare" block: agreement limits and render settings for the compare tool.
+  std::optional<ComparisonSettings> comparison;
   std::string description;  // the file's optional "description"
 };
 

@@ -10,10 +10,10 @@
 
 #include "../color/rgb_colorspace.h"
 #include "json_locator.h"
-#include "global_keys.h"
+#include "render_algorithm_keys.h"
 #include "json_reader.h"
 #include "obj_mesh.h"
-#include "scene_parts.h"
+#include "part_parsers.h"
 #include "spectrum_json.h"
 #include "suggest.h"
 #include "transform.h"
@@ -79,11 +79,8 @@ class Builder {
     s.path = path;
     const ObjectReader r(root_, "", "a scene", {"description", "camera", "spectra", "materials", "lights", "objects", "render", "fog", "compare"});
     if (const auto* d = r.find("description")) s.description = readString(*d, r.path("description"));
-    // The compare tool's block (agreement limits); read by compare/lib/scene_compare.cpp.
-    if (const auto* c = r.find("compare")) {
-      if (!c->is_object()) throw JsonPathError(r.path("compare"), "expected an object with the agreement limits");
-      s.compareJson = c->dump();
-    }
+    // The compare tool's block (comparison_settings.h).
+    if (const auto* c = r.find("compare")) s.comparison = comparison(*c, r.path("compare"));
     if (const auto* c = r.find("camera")) s.camera = camera(*c, r.path("camera"));
     if (const auto* m = r.find("materials")) materials(*m, r.path("materials"), s);
     if (const auto* l = r.find("lights")) {
@@ -103,6 +100,30 @@ class Builder {
   }
 
  private:
+  ComparisonSettings comparison(const Json& j, const std::string& p) {
+    const ObjectReader r(j, p, "the compare block",
+                         {"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e", "max_fraction_over", "min_ssim", "min_psnr",
+                          "reason", "spp", "block", "jitter"});
+    ComparisonSettings c;
+    auto limit = [&](const char* key, std::optional<double>& out) {
+      if (const auto* v = r.find(key)) {
+        out = readNumber(*v, r.path(key));
+        if (!(*out >= 0.0)) failAt(r.path(key), fmt::format("expected a limit ≥ 0, found {}", v->dump()));
+      }
+    };
+    limit("max_mean_delta_e", c.maxMeanDeltaE);
+    limit("max_p99_delta_e", c.maxP99DeltaE);
+    limit("max_max_delta_e", c.maxMaxDeltaE);
+    limit("max_fraction_over", c.maxFractionOver);
+    limit("min_ssim", c.minSsim);
+    limit("min_psnr", c.minPsnr);
+    if (const auto* v = r.find("reason")) c.reason = readString(*v, r.path("reason"));
+    if (const auto* v = r.find("spp")) c.spp = static_cast<int>(readInteger(*v, r.path("spp"), 1, 1 << 20));
+    if (const auto* v = r.find("block")) c.block = static_cast<int>(readInteger(*v, r.path("block"), 1, 64));
+    if (const auto* v = r.find("jitter")) c.jitter = readBool(*v, r.path("jitter"));
+    return c;
+  }
+
   Camera camera(const Json& j, const std::string& p) {
     const ObjectReader r(j, p, "the camera", {"position", "look_at", "up", "fov", "resolution"});
     Camera c;
@@ -200,7 +221,7 @@ class Builder {
         failAt(np, fmt::format("expected one normal per position ({}), found {}", pos.size(), describeJson(*nr)));
       for (size_t i = 0; i < nr->size(); ++i) sh.normals.push_back(readDirection((*nr)[i], jsonPointerAppend(np, i)));
     }
-    if (const auto* uv = r.find("uvs")) {  // texture coordinates (issue 3)
+    if (const auto* uv = r.find("uvs")) {  // texture coordinates
       const std::string up = r.path("uvs");
       if (!uv->is_array() || uv->size() != pos.size())
         failAt(up, fmt::format("expected one [u, v] per position ({}), found {}", pos.size(), describeJson(*uv)));
@@ -344,7 +365,7 @@ class Builder {
   RenderSettings render(const Json& j, const std::string& p) {
     std::vector<std::string> keys{"wavelengths", "spp", "seed", "sampling", "max_depth", "color_space", "observer", "white",
                                   "adaptation", "light_cutoff"};
-    keys.insert(keys.end(), globalRenderKeys().begin(), globalRenderKeys().end());  // global_keys.h
+    keys.insert(keys.end(), algorithmRenderKeys().begin(), algorithmRenderKeys().end());  // render_algorithm_keys.h
     const ObjectReader r(j, p, "the render settings", keys);
     RenderSettings rs;
     if (const auto* v = r.find("wavelengths")) {
@@ -375,7 +396,7 @@ class Builder {
       rs.adaptation = methods[readChoice(*v, r.path("adaptation"), {"bradford", "cat16", "none"})];
     }
     if (const auto* v = r.find("light_cutoff")) rs.lightCutoff = readNonNegative(*v, r.path("light_cutoff"));
-    parseGlobalRenderKeys(r, rs);  // algorithm, threshold, filter (render_global_keys.cpp)
+    parseAlgorithmRenderKeys(r, rs);  // algorithm, threshold, filter (render_algorithm_keys.cpp)
     return rs;
   }
 

@@ -15,7 +15,7 @@
 #include "../color/rgb_to_spectrum.h"
 #include "../io/texture_image.h"
 #include "json_locator.h"
-#include "scene_parts.h"
+#include "part_parsers.h"
 #include "suggest.h"
 
 namespace spectral {

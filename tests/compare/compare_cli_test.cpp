@@ -32,6 +32,14 @@ int run(const std::string& args, std::string* out = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// A path in single quotes for the shell. Appended rather than written "'" + path + "'": g++ 12
+// warns falsely (-Wrestrict, GCC PR 105329) on `const char* + std::string&&` inlined here.
+std::string quoted(const fs::path& p) {
+  std::string q = "'";
+  q.append(p.string()).append("'");
+  return q;
+}
+
 class CompareCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -50,7 +58,7 @@ class CompareCli : public ::testing::Test {
   static void TearDownTestSuite() {
     if (::testing::UnitTest::GetInstance()->failed_test_count() == 0) fs::remove_all(kDir);  // keep a failure's files
   }
-  std::string a = "'" + (kDir / "a.exr").string() + "'", b = "'" + (kDir / "b.exr").string() + "'";
+  std::string a = quoted(kDir / "a.exr"), b = quoted(kDir / "b.exr");
 };
 
 TEST_F(CompareCli, IdenticalImagesPass) {

@@ -27,16 +27,8 @@ double cornerE(double M, double a, double b, double h) {
 
 TEST(AreaLight, DiscOnAxisIrradiance) {
   for (double h : {0.5, 1.0, 3.0}) {
-    Scene s = test::litPlane();
-    Light d;
-    d.type = LightType::Area;
-    d.areaShape = AreaLightShape::Disc;
-    d.position = {0, static_cast<float>(h), 0};
-    d.direction = {0, -1, 0};
-    d.radius = 0.8f;
-    d.samples = 1024;
-    d.intensity = Spectrum::constant(5.0f);
-    s.lights = {d};
+    Scene s = build::planeFromAbove(Spectrum::constant(1.0f));
+    s.lights = {build::discAreaLight({0, static_cast<float>(h), 0}, {0, -1, 0}, 0.8f, Spectrum::constant(5.0f), 1024)};
     const double E = 5.0 * 0.64 / (0.64 + h * h);
     const double got = test::meanRadianceAt(s, {0, 0, 0}, 8);
     // Stratified 32 × 32 samples, mean of 8 jitters: the smooth integrand leaves ~1e-4.
@@ -45,51 +37,33 @@ TEST(AreaLight, DiscOnAxisIrradiance) {
 }
 
 TEST(AreaLight, QuadUnderItsCentreAndUnderACorner) {
-  Scene s = test::litPlane();
-  Light q;
-  q.type = LightType::Area;
-  q.areaShape = AreaLightShape::Quad;
+  Scene s = build::planeFromAbove(Spectrum::constant(1.0f));
   const double a = 2.0, b = 1.2, h = 0.9;
   // Seen from below it must face down: edge1 × edge2 = −y.
-  q.corner = {-1.0f, static_cast<float>(h), -0.6f};
-  q.edge1 = {static_cast<float>(a), 0, 0};
-  q.edge2 = {0, 0, static_cast<float>(b)};
-  q.samples = 900;
-  q.intensity = Spectrum::constant(3.0f);
-  s.lights = {q};
+  s.lights = {build::quadAreaLight({-1.0f, static_cast<float>(h), -0.6f}, {static_cast<float>(a), 0, 0},
+                                   {0, 0, static_cast<float>(b)}, Spectrum::constant(3.0f), 900)};
+  AreaLight& area = *s.lights[0].as<AreaLight>();
+  QuadEmitter& quad = std::get<QuadEmitter>(area.emitter);
   const double centre = 4 * cornerE(3.0, a / 2, b / 2, h);
   EXPECT_NEAR(test::meanRadianceAt(s, {0, 0, 0}, 8), centre, 2e-3 * centre);
   const double corner = cornerE(3.0, a, b, h);
   EXPECT_NEAR(test::meanRadianceAt(s, {-1.0f, 0, -0.6f}, 8), corner, 3e-3 * corner);
   // One-sided: turned away (edge1 × edge2 = +y) the plane below gets nothing, and no shadow ray.
-  std::swap(s.lights[0].edge1, s.lights[0].edge2);
+  std::swap(quad.edge1, quad.edge2);
   RayCounters rc;
   EXPECT_EQ(test::meanRadianceAt(s, {0, 0, 0}, 1, &rc), 0.0);
   EXPECT_EQ(rc.shadow, 0u);
   EXPECT_GT(rc.shadowSkipped, 0u);
-  s.lights[0].twoSided = true;
+  area.twoSided = true;
   EXPECT_NEAR(test::meanRadianceAt(s, {0, 0, 0}, 8), centre, 2e-3 * centre);
 }
 
 TEST(AreaLight, SoftShadowIsPartial) {
   // A small occluder between a disc light and the plane: the point under it sees part of the
   // light (penumbra): strictly between 0 and the unoccluded irradiance.
-  Scene s = test::litPlane();
-  Light d;
-  d.type = LightType::Area;
-  d.areaShape = AreaLightShape::Disc;
-  d.position = {0, 2, 0};
-  d.direction = {0, -1, 0};
-  d.radius = 1.0f;
-  d.samples = 256;
-  d.intensity = Spectrum::constant(1.0f);
-  s.lights = {d};
-  Shape ball;
-  ball.type = ShapeType::Sphere;
-  ball.center = {0, 1, 0};
-  ball.radius = 0.25f;
-  ball.material = 0;
-  s.shapes.push_back(ball);
+  Scene s = build::planeFromAbove(Spectrum::constant(1.0f));
+  s.lights = {build::discAreaLight({0, 2, 0}, {0, -1, 0}, 1.0f, Spectrum::constant(1.0f), 256)};
+  s.shapes.push_back(build::sphere({0, 1, 0}, 0.25f, 0));
   const double open = 1.0 / (1.0 + 4.0);
   const double got = test::meanRadianceAt(s, {0, 0, 0}, 4);
   EXPECT_GT(got, 0.2 * open);

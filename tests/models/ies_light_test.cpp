@@ -96,6 +96,8 @@ TEST(IesFile, ReproducesItsCandelaOnASphereAroundTheLight) {
   const Scene s = parseScene(scene, (tempDir() / "scene.json").string());
   ASSERT_EQ(s.lights.size(), 1u);
   const Light& l = s.lights[0];
+  ASSERT_TRUE(l.is<GoniometricLight>());
+  const GoniometricLight& g = *l.as<GoniometricLight>();
   const double R = 3.0;  // inverse-square attenuation: factor·R² = candela
   const double cs[3] = {0, 90, 180};
   const double gs[5] = {0, 45, 90, 135, 180};
@@ -103,8 +105,8 @@ TEST(IesFile, ReproducesItsCandelaOnASphereAroundTheLight) {
     for (int v = 0; v < 5; ++v)
       for (double mirror : {1.0, -1.0}) {  // C and 360° − C (the 0–180° plane's symmetry)
         const double c = mirror > 0 ? cs[h] : 360.0 - cs[h];
-        const Imath::V3f d = direction(gs[v], c, l.direction, l.reference);
-        const Imath::V3f P = l.position + static_cast<float>(R) * d;
+        const Imath::V3f d = direction(gs[v], c, g.direction, g.reference);
+        const Imath::V3f P = g.position + static_cast<float>(R) * d;
         LightSample smp;
         ASSERT_TRUE(sampleLight(l, P, 0, 0.5f, 0.5f, smp));
         // Float directions through acos/atan2 near the table's knots: 1e-4 relative.
@@ -113,7 +115,7 @@ TEST(IesFile, ReproducesItsCandelaOnASphereAroundTheLight) {
       }
   // Between the knots: bilinear in (γ, C). γ = 22.5°, C = 45°: the mean of the four corners
   // (100, 80 at C = 0°; 100, 50 at C = 90°).
-  const Imath::V3f P = l.position + static_cast<float>(R) * direction(22.5, 45, l.direction, l.reference);
+  const Imath::V3f P = g.position + static_cast<float>(R) * direction(22.5, 45, g.direction, g.reference);
   LightSample smp;
   ASSERT_TRUE(sampleLight(l, P, 0, 0.5f, 0.5f, smp));
   EXPECT_NEAR(smp.factor * R * R, 2.0 * (100 + 80 + 100 + 50) / 4.0, 1e-3);

@@ -1,28 +1,13 @@
-// A Lambert plane (k_d = 1 at every wavelength) for light tests, and its radiance at a point.
+// The radiance at a point of a lit plane (build::planeFromAbove, tests/support/scene_builder.h).
 #pragma once
 #include <gtest/gtest.h>
 
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/local_integrator.h"
 #include "spectral/scene/scene.h"
+#include "tests/support/scene_builder.h"
 
 namespace spectral::test {
-
-inline Scene litPlane() {
-  Scene s;
-  Material m;
-  m.name = "white";
-  m.model = LocalModel::Lambert;
-  m.kd = Spectrum::constant(1.0f);
-  s.materials = {m};
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.point = {0, 0, 0};
-  pl.normal = {0, 1, 0};
-  pl.material = 0;
-  s.shapes = {pl};
-  return s;
-}
 
 // The mean over `jitters` sampler draws of the radiance (first wavelength) leaving the plane at P
 // towards a viewer just above it.

@@ -9,6 +9,7 @@
 #include "spectral/models/light_sources.h"
 #include "spectral/models/local_model.h"
 #include "spectral/models/opengl.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -33,23 +34,15 @@ TEST(OpenGLModel, MatchesTheHandEvaluatedEquation) {
 
   // Light 1: spot at (1, 0.5, 3) aimed at (0.2, 0, 0), exponent k = 3, cut-off α = 30°,
   // k_const = 1, k_lin = 0.1, k_quad = 0.02.
-  Light spot;
-  spot.type = LightType::Spot;
-  spot.position = {1, 0.5f, 3};
-  spot.direction = (Imath::V3f(0.2f, 0, 0) - spot.position).normalized();
-  spot.spotExponent = 3;
-  spot.spotAngleDeg = 30;
-  spot.attenuation = {0.02f, 0.1f, 1.0f};  // [k_quad, k_lin, k_const] = [c0, c1, c2]
-  spot.intensity = Spectrum::constant(1.0f);  // unused by the OpenGL model: it has its own colours
-  spot.glAmbient = Spectrum::constant(0.3f);
-  spot.glDiffuse = Spectrum::constant(2.0f);
-  spot.glSpecular = Spectrum::constant(1.5f);
+  const Imath::V3f spotPos(1, 0.5f, 3);
+  // I = 1 is unused by the OpenGL model: it has its own colours. Attenuation [k_quad, k_lin,
+  // k_const] = [c0, c1, c2].
+  Light spot = build::spotLight(spotPos, (Imath::V3f(0.2f, 0, 0) - spotPos).normalized(), 30, 3, Spectrum::constant(1.0f),
+                                {0.02f, 0.1f, 1.0f});
+  spot.opengl = {Spectrum::constant(0.3f), Spectrum::constant(2.0f), Spectrum::constant(1.5f)};
   // Light 2: directional from (−1, 0, 1) (travelling along (1, 0, −1)).
-  Light dl;
-  dl.type = LightType::Directional;
-  dl.direction = Imath::V3f(1, 0, -1).normalized();
-  dl.intensity = Spectrum::constant(0.7f);  // C_Ldiff = C_Lspek = I by default
-  dl.glAmbient = Spectrum::constant(0.05f);
+  Light dl = build::directionalLight(Imath::V3f(1, 0, -1).normalized(), Spectrum::constant(0.7f));
+  dl.opengl.ambient = Spectrum::constant(0.05f);  // C_Ldiff = C_Lspek = I by default
 
   SampledWavelengths<4> w;
   w.lambda = {450, 520, 600, 680};
@@ -58,7 +51,7 @@ TEST(OpenGLModel, MatchesTheHandEvaluatedEquation) {
   for (const Light* l : {&spot, &dl}) {
     LightSample s;
     ASSERT_TRUE(sampleLight(*l, P, 0, 0.5f, 0.5f, s));
-    lights.push_back({s.L, s.factor, LightSpectra<4>::at(*l, w, true)});
+    lights.push_back({s.L, s.factor, lightSpectra(*l, w, true)});
   }
   const auto C = openglModel(c, ctx, Camb, lights);
 
@@ -105,7 +98,7 @@ TEST(OpenGLModel, SpecularNeedsTheLightInFrontAndAmbientDoesNot) {
   // Light below the surface but H still above it: C_Ls = 0 because N·L ≤ 0.
   const auto ctx = ShadingContext::make({0, 0, 1}, Imath::V3f(0, 0.2f, 1).normalized()).withLight(Imath::V3f(0, -1, -0.05f).normalized());
   ASSERT_GT(ctx.NdotH(), 0.0f);
-  EXPECT_TRUE(localLightTerm(LocalModel::OpenGL, c, ctx, l).isZero());
-  EXPECT_FLOAT_EQ(localLightAmbient(LocalModel::OpenGL, c, l)[0], 0.1f);  // k_a·C_Lamb regardless
-  EXPECT_TRUE(localLightAmbient(LocalModel::Phong, c, l).isZero());
+  EXPECT_TRUE(localLightTerm(OpenGLModel{}, c, ctx, l).isZero());
+  EXPECT_FLOAT_EQ(localLightAmbient(OpenGLModel{}, c, l)[0], 0.1f);  // k_a·C_Lamb regardless
+  EXPECT_TRUE(localLightAmbient(PhongModel{}, c, l).isZero());
 }

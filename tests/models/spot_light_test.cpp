@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "spectral/models/light_sources.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -14,13 +15,7 @@ constexpr double kPi = std::numbers::pi;
 }
 
 TEST(SpotLight, CosPowerInsideZeroOutside) {
-  Light s;
-  s.type = LightType::Spot;
-  s.position = {0, 0, 0};
-  s.direction = {0, -1, 0};
-  s.spotExponent = 7.5f;
-  s.spotAngleDeg = 35;
-  s.attenuation = {0.1f, 0.0f, 1.0f};
+  const Light s = build::spotLight({0, 0, 0}, {0, -1, 0}, 35, 7.5f, Spectrum::constant(1.0f), {0.1f, 0.0f, 1.0f});
   const double r = 2.5;
   for (double deg = 0.0; deg <= 90.0; deg += 0.5) {
     const double d = deg * kPi / 180;
@@ -40,11 +35,7 @@ TEST(SpotLight, CosPowerInsideZeroOutside) {
 }
 
 TEST(SpotLight, WideConesAndZeroExponent) {
-  Light s;
-  s.type = LightType::Spot;
-  s.direction = {0, 0, 1};
-  s.spotExponent = 0;  // uniform inside the cone
-  s.spotAngleDeg = 120;
+  Light s = build::spotLight({0, 0, 0}, {0, 0, 1}, 120, 0, Spectrum::constant(1.0f));  // c_s = 0: uniform inside the cone
   LightSample smp;
   ASSERT_TRUE(sampleLight(s, {0, 1, 0.2f}, 0, 0.5f, 0.5f, smp));  // δ ≈ 79°
   EXPECT_FLOAT_EQ(smp.factor, 1.0f);
@@ -52,7 +43,7 @@ TEST(SpotLight, WideConesAndZeroExponent) {
   EXPECT_FLOAT_EQ(smp.factor, 1.0f);
   ASSERT_TRUE(sampleLight(s, {0, 0.2f, -1}, 0, 0.5f, 0.5f, smp));  // δ ≈ 169° > 120°
   EXPECT_EQ(smp.factor, 0.0f);
-  s.spotExponent = 2;  // cos δ < 0 beyond 90°: the law gives max(cos δ, 0)^c_s = 0
+  s.as<SpotLight>()->exponent = 2;  // cos δ < 0 beyond 90°: the law gives max(cos δ, 0)^c_s = 0
   ASSERT_TRUE(sampleLight(s, {0, 1, -0.3f}, 0, 0.5f, 0.5f, smp));
   EXPECT_EQ(smp.factor, 0.0f);
 }

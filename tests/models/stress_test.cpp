@@ -9,6 +9,7 @@
 #include "spectral/models/fog.h"
 #include "spectral/models/light_sources.h"
 #include "spectral/models/local_model.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -29,8 +30,7 @@ Imath::V3f fromAngles(float cosTheta, float phi) {
 }  // namespace
 
 TEST(Stress, EveryModelStaysFiniteAndNonNegative) {
-  const LocalModel models[] = {LocalModel::Lambert, LocalModel::Phong, LocalModel::BlinnPhong, LocalModel::Blinn,
-                               LocalModel::OpenGL};
+  const LocalModel models[] = {LambertModel{}, PhongModel{}, BlinnPhongModel{}, BlinnModel{}, OpenGLModel{}};
   const MicrofacetDistribution dists[] = {MicrofacetDistribution::Gaussian, MicrofacetDistribution::Beckmann,
                                           MicrofacetDistribution::TrowbridgeReitz};
   const float cosines[] = {1.0f, 0.5f, 1e-3f, 1e-7f, 0.0f, -1e-7f, -0.5f};
@@ -54,7 +54,7 @@ TEST(Stress, EveryModelStaysFiniteAndNonNegative) {
             c.m = m;
             const auto A = fromAngles(ca, 0.0f), L = fromAngles(cl, phi);
             const auto ctx = ShadingContext::make({0, 0, 1}, A).withLight(L);
-            if (model != LocalModel::Blinn) {
+            if (!std::holds_alternative<BlinnModel>(model)) {
               expectSane(localLightTerm(model, c, ctx, ls), std::string(localModelName(model)));
               expectSane(localLightAmbient(model, c, ls), "ambient");
               ++n;
@@ -63,12 +63,10 @@ TEST(Stress, EveryModelStaysFiniteAndNonNegative) {
             for (auto d : dists)
               for (float r : roughness)
                 for (const auto& f : ifaces) {
-                  c.distribution = d;
-                  c.roughness = r;
                   c.n = SampledSpectrum<4>(f.n);
                   c.k = SampledSpectrum<4>(f.k);
                   c.conductor = f.k > 0;
-                  expectSane(localLightTerm(model, c, ctx, ls), "blinn");
+                  expectSane(localLightTerm(BlinnModel{d, r}, c, ctx, ls), "blinn");
                   ++n;
                 }
           }
@@ -82,23 +80,14 @@ TEST(Stress, EveryModelStaysFiniteAndNonNegative) {
 }
 
 TEST(Stress, LightsAtExtremeGeometry) {
-  Light spot;
-  spot.type = LightType::Spot;
-  spot.direction = {0, -1, 0};
-  spot.spotExponent = 1e4f;
-  spot.spotAngleDeg = 180;
-  spot.attenuation = {1e-30f, 0, 0};
+  const Light spot = build::spotLight({0, 0, 0}, {0, -1, 0}, 180, 1e4f, Spectrum::constant(1.0f), {1e-30f, 0, 0});
   LightSample s;
   for (const Imath::V3f& P : {Imath::V3f(0, -1e-30f, 0), Imath::V3f(1e30f, -1, 0), Imath::V3f(0, 1, 0), Imath::V3f(1, -1e-20f, 0)}) {
     if (!sampleLight(spot, P, 0, 0.5f, 0.5f, s)) continue;
     EXPECT_TRUE(std::isfinite(s.factor));
     EXPECT_GE(s.factor, 0.0f);
   }
-  Light area;
-  area.type = LightType::Area;
-  area.areaShape = AreaLightShape::Disc;
-  area.radius = 1e-20f;
-  area.direction = {0, -1, 0};
+  const Light area = build::discAreaLight({0, 0, 0}, {0, -1, 0}, 1e-20f, Spectrum::constant(1.0f), 16);
   for (int k = 0; k < lightSampleCount(area); ++k)
     if (sampleLight(area, {0, -1e-3f, 0}, k, 0.99f, 0.01f, s)) {
       EXPECT_TRUE(std::isfinite(s.factor));

@@ -84,15 +84,13 @@ TEST(TorranceSparrow, MatchesADirectEvaluation) {
               SurfaceCoefficients<4> c;
               c.kd = SampledSpectrum<4>(0.0f);
               c.ks = SampledSpectrum<4>(std::array<float, 4>{0.2f, 0.5f, 0.8f, 1.0f});
-              c.distribution = d;
-              c.roughness = static_cast<float>(m);
               c.n = SampledSpectrum<4>(static_cast<float>(f.n));
               c.k = SampledSpectrum<4>(static_cast<float>(f.k));
               c.conductor = f.k > 0;
               const auto ctx = ShadingContext::make({0, 0, 1}, Imath::V3f(float(A.x), float(A.y), float(A.z)).normalized())
                                    .withLight(Imath::V3f(float(L.x), float(L.y), float(L.z)).normalized());
               const SampledSpectrum<4> I(std::array<float, 4>{1.0f, 2.0f, 0.5f, 3.0f});
-              const auto got = localLightTerm(LocalModel::Blinn, c, ctx, I);
+              const auto got = localLightTerm(BlinnModel{d, static_cast<float>(m)}, c, ctx, I);
 
               const V H = unit({L.x + A.x, L.y + A.y, L.z + A.z});
               const double NH = dot(N, H), NA = dot(N, A), NL = dot(N, L), AH = dot(A, H);
@@ -124,7 +122,7 @@ TEST(TorranceSparrow, FacetsAlongTheNormalGiveDOfOne) {
 TEST(TorranceSparrow, SpectralFresnelFromTheMaterialsIor) {
   // Gold's n(λ), k(λ) make F, and so the highlight, rise from blue to red.
   Material gold;
-  gold.model = LocalModel::Blinn;
+  gold.model = BlinnModel{};  // Beckmann, roughness 0.3
   gold.ks = Spectrum::constant(1.0f);
   gold.ior = parseIorSpec("gold");
   gold.hasIor = true;
@@ -134,7 +132,7 @@ TEST(TorranceSparrow, SpectralFresnelFromTheMaterialsIor) {
   const auto c = SurfaceCoefficients<4>::at(gold, w);
   EXPECT_TRUE(c.conductor);
   const auto ctx = ShadingContext::make({0, 0, 1}, Imath::V3f(0.3f, 0, 1).normalized()).withLight(Imath::V3f(-0.3f, 0, 1).normalized());
-  const auto L = localLightTerm(LocalModel::Blinn, c, ctx, SampledSpectrum<4>(1.0f));
+  const auto L = localLightTerm(gold.model, c, ctx, SampledSpectrum<4>(1.0f));
   EXPECT_LT(L[0], L[2]);
   EXPECT_LT(L[2], L[3]);
   for (int i = 0; i < 4; ++i) {

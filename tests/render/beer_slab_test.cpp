@@ -31,13 +31,13 @@ Scene slabScene(float n, GlobalAlgorithm algo) {
   Scene s = gt::baseScene();
   s.render.algorithm = algo;
   s.render.maxDepth = 8;
-  Material g = gt::glass(n);
+  Material g = build::glass(n);
   g.optics.absorption = absorptionSpectrum();
   g.optics.hallTransmission = HallTransmissionCoefficient::Kt;
-  const int gm = gt::addMaterial(s, g);
-  const int em = gt::addMaterial(s, gt::emitter(emission()));
-  gt::addBox(s, {-20, -20, 0}, {20, 20, kD}, gm);
-  gt::addQuad(s, {-100, -100, 6}, {0, 200, 0}, {200, 0, 0}, em);  // faces −z, towards the slab
+  const int gm = build::addMaterial(s, g);
+  const int em = build::addMaterial(s, build::emitter(emission()));
+  s.shapes.push_back(build::box({-20, -20, 0}, {20, 20, kD}, gm));
+  s.shapes.push_back(build::quad({-100, -100, 6}, {0, 200, 0}, {200, 0, 0}, em));  // faces −z, towards the slab
   return s;
 }
 

@@ -21,6 +21,7 @@
 
 #include "spectral/color/colorimetry.h"
 #include "spectral/render/renderer.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -44,28 +45,10 @@ const std::array<float, 3> kAtt{0.05f, 0.1f, 0.5f};
 Scene makeScene() {
   Scene s;
   s.path = "diffuse-sphere";
-  s.camera.position = {0.3f, 0.2f, -4.0f};
-  s.camera.lookAt = {0.3f, 0.2f, 0.0f};
-  s.camera.up = {0, 1, 0};
-  s.camera.fovDeg = static_cast<float>(kFov);
-  s.camera.width = kW;
-  s.camera.height = kH;
-  Material m;
-  m.name = "diffuse";
-  m.model = LocalModel::Lambert;
-  m.kd = Spectrum::table({360, 450, 520, 610, 830}, {0.15f, 0.8f, 0.35f, 0.6f, 0.4f});
-  s.materials.push_back(m);
-  Light l;
-  l.type = LightType::Point;
-  l.position = {2.0f, 2.5f, -3.0f};
-  l.intensity = Spectrum::blackbody(3200).scaled(1.0f / 700.0f);
-  l.attenuation = kAtt;
-  s.lights.push_back(l);
-  Shape sp;
-  sp.type = ShapeType::Sphere;
-  sp.center = {0, 0, 0};
-  sp.radius = 1;
-  s.shapes.push_back(sp);
+  s.camera = build::camera({0.3f, 0.2f, -4.0f}, {0.3f, 0.2f, 0.0f}, kW, kH, static_cast<float>(kFov));
+  s.materials = {build::lambert(Spectrum::table({360, 450, 520, 610, 830}, {0.15f, 0.8f, 0.35f, 0.6f, 0.4f}), "diffuse")};
+  s.lights = {build::pointLight({2.0f, 2.5f, -3.0f}, Spectrum::blackbody(3200).scaled(1.0f / 700.0f), kAtt)};
+  s.shapes = {build::sphere({0, 0, 0}, 1, 0)};
   return s;
 }
 

@@ -22,12 +22,12 @@ Scene sphereScene(bool dispersive, int w = 24, int h = 18, DispersionMode mode =
   Scene s = gt::baseScene(w, h);
   s.render.algorithm = GlobalAlgorithm::Whitted;
   s.render.dispersion = mode;
-  Material g = gt::glass(1.5168f);
+  Material g = build::glass(1.5168f);
   if (dispersive) g.ior = namedIor("N-BK7");
-  const int gm = gt::addMaterial(s, g);
-  const int em = gt::addMaterial(s, gt::emitter(Spectrum::constant(kE)));
-  gt::addSphere(s, {0, 0, 0}, 1.0f, gm);
-  gt::addQuad(s, {-50, -50, 4}, {0, 100, 0}, {100, 0, 0}, em);  // behind the sphere, facing it
+  const int gm = build::addMaterial(s, g);
+  const int em = build::addMaterial(s, build::emitter(Spectrum::constant(kE)));
+  s.shapes.push_back(build::sphere({0, 0, 0}, 1.0f, gm));
+  s.shapes.push_back(build::quad({-50, -50, 4}, {0, 100, 0}, {100, 0, 0}, em));  // behind the sphere, facing it
   return s;
 }
 
@@ -44,17 +44,31 @@ RenderOptions options(WavelengthSampling sampling, int spp) {
   return o;
 }
 
+// The constant glass (32 × 24) rendered with the dispersion skip on (a) and off (b): the skip
+// keeps every path whole, without it the refractions split.
+struct SkipOnOff {
+  Film a, b;
+  RayCounters raysA, raysB;
+};
+SkipOnOff renderSkipOnOff(DispersionMode mode, int spp) {
+  const Scene s = sphereScene(false, 32, 24, mode);
+  RenderOptions on = options(WavelengthSampling::Visible, spp), off = on;
+  off.skip.dispersion = false;
+  Renderer ra(s, on), rb(s, off);
+  Film fa = ra.render(), fb = rb.render();
+  EXPECT_EQ(ra.stats().rays.heroSplits, 0u);
+  EXPECT_GT(rb.stats().rays.heroSplits, 0u);
+  return {std::move(fa), std::move(fb), ra.stats().rays, rb.stats().rays};
+}
+
 }  // namespace
 
 TEST(Dispersion, ADispersiveInterfaceKeepsTheHeroWithWeightN) {
   const auto w = SampledWavelengths<8>::sampleVisible(0.37f);
   const Ray centre = gt::ray({0, 0, -5}, {0, 0, 1});
   {
-    const Scene s = sphereScene(true);
-    const EmbreeScene geo(s);
-    const WhittedIntegrator<8> integ(s, geo);
     RayCounters rc;
-    const auto L = gt::li<8>(integ, centre, w, &rc);
+    const auto L = gt::traceOnce<WhittedIntegrator>(sphereScene(true), centre, w, &rc);
     // Entering: the split (the hero's branch goes on alone); leaving: no second split.
     EXPECT_EQ(rc.heroSplits, 1u);
     EXPECT_NEAR(L[0], 8.0f * kE, 1e-4f);  // pdf/(pdf/N) = N
@@ -62,11 +76,8 @@ TEST(Dispersion, ADispersiveInterfaceKeepsTheHeroWithWeightN) {
     // The film's estimate is the same as for the constant glass at the hero wavelength alone.
   }
   {
-    const Scene s = sphereScene(false);
-    const EmbreeScene geo(s);
-    const WhittedIntegrator<8> integ(s, geo);
     RayCounters rc;
-    const auto L = gt::li<8>(integ, centre, w, &rc);
+    const auto L = gt::traceOnce<WhittedIntegrator>(sphereScene(false), centre, w, &rc);
     EXPECT_EQ(rc.heroSplits, 0u);
     for (int i = 0; i < 8; ++i) EXPECT_NEAR(L[i], kE, 1e-5f) << i;
   }
@@ -146,13 +157,8 @@ TEST(Dispersion, TurningTheSkipOffSplitsEveryRefractionWithTheSameExpectedImage)
   // hero alone. Both estimate the same image; the difference of the two images' means must lie
   // within 4 standard errors of the per-pixel differences (a 4σ bound: a false failure once in
   // ~16 000 runs of independent noise; the seeds are fixed, so the outcome is deterministic).
-  const Scene s = sphereScene(false, 32, 24);
-  RenderOptions on = options(WavelengthSampling::Visible, 8), off = on;
-  off.skip.dispersion = false;
-  Renderer ra(s, on), rb(s, off);
-  const Film fa = ra.render(), fb = rb.render();
-  EXPECT_EQ(ra.stats().rays.heroSplits, 0u);
-  EXPECT_GT(rb.stats().rays.heroSplits, 0u);
+  const SkipOnOff r = renderSkipOnOff(DispersionMode::Hero, 8);
+  const Film &fa = r.a, &fb = r.b;
   double sum = 0, sum2 = 0, meanA = 0;
   const int n = fa.width() * fa.height();
   for (int y = 0; y < fa.height(); ++y)
@@ -172,14 +178,9 @@ TEST(Dispersion, SplitModeSkipSavesRaysWithTheSameImage) {
   // interface; without it every refraction splits into 8 single-wavelength paths along the same
   // direction. The same radiance at every wavelength (up to float rounding, 1e-5 relative), 8
   // times the refracted rays behind the first interface.
-  const Scene s = sphereScene(false, 32, 24, DispersionMode::Split);
-  RenderOptions on = options(WavelengthSampling::Visible, 2), off = on;
-  off.skip.dispersion = false;
-  Renderer ra(s, on), rb(s, off);
-  const Film fa = ra.render(), fb = rb.render();
-  EXPECT_EQ(ra.stats().rays.heroSplits, 0u);
-  EXPECT_GT(rb.stats().rays.heroSplits, 0u);
-  EXPECT_GT(rb.stats().rays.refracted, 4 * ra.stats().rays.refracted);
+  const SkipOnOff r = renderSkipOnOff(DispersionMode::Split, 2);
+  const Film &fa = r.a, &fb = r.b;
+  EXPECT_GT(r.raysB.refracted, 4 * r.raysA.refracted);
   for (int y = 0; y < fa.height(); ++y)
     for (int x = 0; x < fa.width(); ++x)
       EXPECT_NEAR(fb.pixelXyz(x, y).y, fa.pixelXyz(x, y).y, 1e-5 * fa.pixelXyz(x, y).y + 1e-9) << x << "," << y;

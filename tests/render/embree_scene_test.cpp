@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tests/support/scene_builder.h"
+
 using namespace spectral;
 
 namespace {
@@ -13,14 +15,7 @@ Scene withMaterial() {
   s.materials.push_back(Material{});
   return s;
 }
-Shape sphere(Imath::V3f c, float r, std::string name = "sphere") {
-  Shape sh;
-  sh.type = ShapeType::Sphere;
-  sh.center = c;
-  sh.radius = r;
-  sh.name = std::move(name);
-  return sh;
-}
+Shape sphere(Imath::V3f c, float r, std::string name = "sphere") { return build::sphere(c, r, 0, std::move(name)); }
 Ray ray(Imath::V3f o, Imath::V3f d) {
   Ray r;
   r.origin = o;
@@ -76,11 +71,7 @@ TEST(EmbreeScene, HitPointLiesOnTheSphere) {
 
 TEST(EmbreeScene, PlaneHitsNearAndFarAndMissesWhenParallel) {
   Scene s = withMaterial();
-  Shape p;
-  p.type = ShapeType::Plane;
-  p.point = {0, -1, 0};
-  p.normal = {0, 2, 0};  // normalised by the scene
-  s.shapes.push_back(p);
+  s.shapes.push_back(build::plane({0, -1, 0}, {0, 2, 0}, 0));  // the normal normalised by the scene
   const EmbreeScene es(s);
   Hit h;
   ASSERT_TRUE(es.intersect(ray({0, 1, 0}, {0, -1, 0}), h));
@@ -97,11 +88,7 @@ TEST(EmbreeScene, PlaneHitsNearAndFarAndMissesWhenParallel) {
 
 TEST(EmbreeScene, TiltedPlane) {
   Scene s = withMaterial();
-  Shape p;
-  p.type = ShapeType::Plane;
-  p.point = {0, 0, 5};
-  p.normal = Imath::V3f(0, 1, -1);
-  s.shapes.push_back(p);
+  s.shapes.push_back(build::plane({0, 0, 5}, {0, 1, -1}, 0));
   const EmbreeScene es(s);
   Hit h;
   ASSERT_TRUE(es.intersect(ray({0, 0, 0}, {0, 0, 1}), h));
@@ -111,12 +98,7 @@ TEST(EmbreeScene, TiltedPlane) {
 
 TEST(EmbreeScene, QuadInsideOutsideAndNormal) {
   Scene s = withMaterial();
-  Shape q;
-  q.type = ShapeType::Quad;
-  q.corner = {-1, -1, 2};
-  q.edge1 = {2, 0, 0};
-  q.edge2 = {0, 2, 0};
-  s.shapes.push_back(q);
+  s.shapes.push_back(build::quad({-1, -1, 2}, {2, 0, 0}, {0, 2, 0}, 0));
   const EmbreeScene es(s);
   Hit h;
   ASSERT_TRUE(es.intersect(ray({0.5f, 0.5f, 0}, {0, 0, 1}), h));
@@ -188,10 +170,6 @@ TEST(EmbreeScene, DegenerateShapesAreNamedInTheError) {
   t.shapes.push_back(m);
   EXPECT_THROW(EmbreeScene{t}, std::invalid_argument);
   Scene u = withMaterial();
-  Shape q;
-  q.type = ShapeType::Quad;
-  q.edge1 = {1, 0, 0};
-  q.edge2 = {2, 0, 0};
-  u.shapes.push_back(q);
+  u.shapes.push_back(build::quad({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, 0));  // edges parallel
   EXPECT_THROW(EmbreeScene{u}, std::invalid_argument);
 }

@@ -97,12 +97,8 @@ Scene makeScene(bool hall) {
   s.render.algorithm = hall ? GlobalAlgorithm::Hall : GlobalAlgorithm::Whitted;
   s.render.maxDepth = kDepth;
   for (const RefMaterial& r : refMaterials(hall)) {
-    Material m;
-    m.name = r.glass ? "glass" : "opaque";
+    Material m = build::phong(r.kd, r.ks, r.m, r.glass ? "glass" : "opaque");
     m.ka = r.ka;
-    m.kd = r.kd;
-    m.ks = r.ks;
-    m.m = r.m;
     m.ior = Ior::constant(r.n);
     m.hasIor = true;
     m.optics.setKt(r.kt);
@@ -112,32 +108,13 @@ Scene makeScene(bool hall) {
       m.optics.filterT = r.filterT;
       m.optics.hallTransmission = HallTransmissionCoefficient::Kt;
     }
-    gt::addMaterial(s, m);
+    build::addMaterial(s, m);
   }
-  gt::addSphere(s, {-0.9f, 1.0f, 0.0f}, 0.8f, 0);
-  gt::addSphere(s, {0.9f, 0.8f, 0.5f}, 0.8f, 1);
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.point = {0, 0, 0};
-  pl.normal = {0, 1, 0};
-  pl.material = 2;
-  s.shapes.push_back(pl);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = kEa;
-  Light p1;
-  p1.type = LightType::Point;
-  p1.position = {2, 4, -3};
-  p1.intensity = kI1;
-  p1.attenuation = {0.02f, 0.05f, 1.0f};
-  Light p2 = p1;
-  p2.position = {-1.5f, 2, 3};
-  p2.intensity = kI2;
-  Light sun;
-  sun.type = LightType::Directional;
-  sun.direction = {-0.3f, -1.0f, 0.2f};
-  sun.intensity = kSun;
-  s.lights = {amb, p1, p2, sun};
+  s.shapes.push_back(build::sphere({-0.9f, 1.0f, 0.0f}, 0.8f, 0));
+  s.shapes.push_back(build::sphere({0.9f, 0.8f, 0.5f}, 0.8f, 1));
+  s.shapes.push_back(build::plane({0, 0, 0}, {0, 1, 0}, 2));
+  s.lights = {build::ambientLight(kEa), build::pointLight({2, 4, -3}, kI1, {0.02f, 0.05f, 1.0f}),
+              build::pointLight({-1.5f, 2, 3}, kI2, {0.02f, 0.05f, 1.0f}), build::directionalLight({-0.3f, -1.0f, 0.2f}, kSun)};
   return s;
 }
 
@@ -173,15 +150,7 @@ std::optional<RefHit> intersect(V o, V d) {
 
 double offsetAt(V p) { return 1e-4 * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), 1.0}); }
 
-double fresnel(double cosI, double n1, double n2) {
-  cosI = std::min(std::fabs(cosI), 1.0);
-  const double s2 = (n1 / n2) * (n1 / n2) * (1 - cosI * cosI);
-  if (s2 >= 1) return 1;
-  const double cosT = std::sqrt(1 - s2);
-  const double rs = (n1 * cosI - n2 * cosT) / (n1 * cosI + n2 * cosT);
-  const double rp = (n2 * cosI - n1 * cosT) / (n2 * cosI + n1 * cosT);
-  return 0.5 * (rs * rs + rp * rp);
-}
+using gt::fresnel;
 
 struct Reference {
   bool hall;

@@ -21,28 +21,16 @@ Scene mirrors(GlobalAlgorithm algo, bool withGlass) {
   Scene s = gt::baseScene(32, 24);
   s.render.algorithm = algo;
   s.render.maxDepth = 6;
-  Material m;
-  m.name = "mirror";
-  m.model = LocalModel::Phong;
-  m.kd = Spectrum::table({360, 830}, {0.3f, 0.6f});
-  m.ks = Spectrum::constant(0.6f);
-  m.m = 20;
+  Material m = build::phong(Spectrum::table({360, 830}, {0.3f, 0.6f}), Spectrum::constant(0.6f), 20, "mirror");
   m.ior = Ior::constant(1.8f);
   m.hasIor = true;
-  const int mm = gt::addMaterial(s, m);
-  gt::addSphere(s, {-0.8f, 0, 0}, 0.7f, mm);
-  gt::addSphere(s, {0.8f, 0, 0.3f}, 0.7f, withGlass ? gt::addMaterial(s, gt::glass(1.5f, 0.9f, 1.0f)) : mm);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.2f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {1, 3, -4};
-  pt.intensity = Spectrum::constant(10.0f);
-  s.lights = {amb, pt};
+  const int mm = build::addMaterial(s, m);
+  s.shapes.push_back(build::sphere({-0.8f, 0, 0}, 0.7f, mm));
+  s.shapes.push_back(build::sphere({0.8f, 0, 0.3f}, 0.7f, withGlass ? build::addMaterial(s, build::glass(1.5f, 0.9f, 1.0f)) : mm));
+  s.lights = {build::ambientLight(Spectrum::constant(0.2f)), build::pointLight({1, 3, -4}, Spectrum::constant(10.0f))};
   // Something to reflect behind the camera and around.
-  const int em = gt::addMaterial(s, gt::emitter(Spectrum::constant(0.5f)));
-  gt::addQuad(s, {-50, -3, -50}, {0, 0, 100}, {100, 0, 0}, em);  // floor y = −3 facing up
+  const int em = build::addMaterial(s, build::emitter(Spectrum::constant(0.5f)));
+  s.shapes.push_back(build::quad({-50, -3, -50}, {0, 0, 100}, {100, 0, 0}, em));  // floor y = −3 facing up
   return s;
 }
 

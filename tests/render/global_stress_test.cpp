@@ -18,51 +18,31 @@ Scene stress(GlobalAlgorithm algo) {
   Scene s = gt::baseScene(40, 30);
   s.render.algorithm = algo;
   s.render.maxDepth = 12;
-  s.camera.position = {0, 0.05f, -6};  // nearly grazing the floor at y = 0
-  s.camera.lookAt = {0, 0.3f, 0};
-  s.camera.fovDeg = 60;
-  Material dense = gt::glass(4.0f, 0.9f, 1.0f);
+  s.camera = build::camera({0, 0.05f, -6}, {0, 0.3f, 0}, 40, 30, 60);  // nearly grazing the floor at y = 0
+  Material dense = build::glass(4.0f, 0.9f, 1.0f);
   dense.optics.absorption = Spectrum::constant(0.5f);
-  const int d = gt::addMaterial(s, dense);
-  Material disp = gt::glass(1.5f, 0.95f, 1.0f);
+  const int d = build::addMaterial(s, dense);
+  Material disp = build::glass(1.5f, 0.95f, 1.0f);
   disp.ior = namedIor("N-SF11");
   disp.optics.filterT = Spectrum::constant(0.7f);
-  const int g = gt::addMaterial(s, disp);
-  Material metal;
-  metal.name = "gold";
-  metal.kd = Spectrum::constant(0.1f);
-  metal.ks = Spectrum::constant(1.0f);
-  metal.m = 500;
+  const int g = build::addMaterial(s, disp);
+  Material metal = build::material("gold", PhongModel{}, Spectrum::constant(0.1f), Spectrum::constant(1.0f), 500);
   metal.ior = namedIor("gold");
   metal.hasIor = true;
-  const int mt = gt::addMaterial(s, metal);
-  Material floor;
-  floor.name = "floor";
-  floor.kd = Spectrum::constant(0.7f);
-  floor.ks = Spectrum::constant(0.3f);
+  const int mt = build::addMaterial(s, metal);
+  Material floor = build::material("floor", PhongModel{}, Spectrum::constant(0.7f), Spectrum::constant(0.3f));
   floor.ka = Spectrum::constant(0.3f);
   floor.ior = Ior::constant(1.33f);
   floor.hasIor = true;
-  const int fl = gt::addMaterial(s, floor);
-  gt::addSphere(s, {-1.2f, 0.8f, 0}, 0.8f, d);
-  gt::addSphere(s, {0.5f, 0.7f, 0.5f}, 0.7f, g);
-  gt::addSphere(s, {1.8f, 0.5f, -0.5f}, 0.5f, mt);
-  gt::addBox(s, {-0.4f, 0.0f, -2.0f}, {0.2f, 1.5f, -1.6f}, d);
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.normal = {0, 1, 0};
-  pl.material = fl;
-  s.shapes.push_back(pl);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.1f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {0, 5, -2};
-  pt.intensity = Spectrum::blackbody(4000).scaled(0.01f);
-  Light back = pt;
-  back.position = {-1, 2, 4};
-  s.lights = {amb, pt, back};
+  const int fl = build::addMaterial(s, floor);
+  s.shapes.push_back(build::sphere({-1.2f, 0.8f, 0}, 0.8f, d));
+  s.shapes.push_back(build::sphere({0.5f, 0.7f, 0.5f}, 0.7f, g));
+  s.shapes.push_back(build::sphere({1.8f, 0.5f, -0.5f}, 0.5f, mt));
+  s.shapes.push_back(build::box({-0.4f, 0.0f, -2.0f}, {0.2f, 1.5f, -1.6f}, d));
+  s.shapes.push_back(build::plane({0, 0, 0}, {0, 1, 0}, fl));
+  const Spectrum I = Spectrum::blackbody(4000).scaled(0.01f);
+  s.lights = {build::ambientLight(Spectrum::constant(0.1f)), build::pointLight({0, 5, -2}, I),
+              build::pointLight({-1, 2, 4}, I)};
   return s;
 }
 

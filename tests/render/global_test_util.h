@@ -1,107 +1,30 @@
-// Scenes built in code for the global models' tests: closed meshes (boxes, prisms) with outward
-// normals, spheres, emissive quads, and direct calls of an integrator along a given ray.
+// The global models' tests: a base scene (the shapes and materials come from
+// tests/support/scene_builder.h), direct calls of an integrator along a given ray, and the
+// Fresnel reflectance the references use.
 #pragma once
 #include <Imath/ImathVec.h>
 
-#include <array>
+#include <algorithm>
 #include <cmath>
-#include <memory>
-#include <vector>
 
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/global_integrators.h"
 #include "spectral/render/hall_integrator.h"
 #include "spectral/render/whitted_integrator.h"
 #include "spectral/scene/scene.h"
+#include "tests/support/scene_builder.h"
 
 namespace gt {
 
 using spectral::Vec3;
 
+// A w × h camera at (0, 0, −5) looking at the origin, and threshold 0.
 inline spectral::Scene baseScene(int w = 16, int h = 12) {
   spectral::Scene s;
   s.path = "global-test";
-  s.camera.position = {0, 0, -5};
-  s.camera.lookAt = {0, 0, 0};
-  s.camera.up = {0, 1, 0};
-  s.camera.width = w;
-  s.camera.height = h;
+  s.camera = spectral::build::camera({0, 0, -5}, {0, 0, 0}, w, h);
   s.render.threshold = 0.0f;  // every branch of non-zero weight, for comparisons with closed forms
   return s;
-}
-
-inline int addMaterial(spectral::Scene& s, spectral::Material m) {
-  s.materials.push_back(std::move(m));
-  return static_cast<int>(s.materials.size()) - 1;
-}
-
-inline spectral::Material glass(float n, float kt = 1.0f, float ks = 0.0f) {
-  spectral::Material m;
-  m.name = "glass";
-  m.model = spectral::LocalModel::Lambert;
-  m.ks = spectral::Spectrum::constant(ks);
-  m.ior = spectral::Ior::constant(n);
-  m.hasIor = true;
-  m.optics.setKt(spectral::Spectrum::constant(kt));
-  return m;
-}
-
-inline spectral::Material emitter(const spectral::Spectrum& e) {
-  spectral::Material m;
-  m.name = "emitter";
-  m.model = spectral::LocalModel::Lambert;
-  m.emission = e;
-  return m;
-}
-
-inline void addSphere(spectral::Scene& s, Vec3 c, float r, int material) {
-  spectral::Shape sh;
-  sh.type = spectral::ShapeType::Sphere;
-  sh.center = c;
-  sh.radius = r;
-  sh.material = material;
-  sh.name = "sphere";
-  s.shapes.push_back(sh);
-}
-
-// A quad corner + u·e1 + v·e2 facing e1 × e2.
-inline void addQuad(spectral::Scene& s, Vec3 corner, Vec3 e1, Vec3 e2, int material) {
-  spectral::Shape sh;
-  sh.type = spectral::ShapeType::Quad;
-  sh.corner = corner;
-  sh.edge1 = e1;
-  sh.edge2 = e2;
-  sh.material = material;
-  sh.name = "quad";
-  s.shapes.push_back(sh);
-}
-
-// A closed mesh from a convex polygon (counter-clockwise seen from +z, in the x-y plane)
-// extruded from z0 to z1: side faces and both caps, all wound outwards.
-inline void addPrism(spectral::Scene& s, const std::vector<std::array<float, 2>>& poly, float z0, float z1, int material) {
-  spectral::Shape sh;
-  sh.type = spectral::ShapeType::Mesh;
-  sh.material = material;
-  sh.name = "prism";
-  const int n = static_cast<int>(poly.size());
-  for (const auto& p : poly) sh.positions.push_back({p[0], p[1], z0});
-  for (const auto& p : poly) sh.positions.push_back({p[0], p[1], z1});
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    // side quad (i, j) from z0 to z1, outward for a counter-clockwise polygon
-    sh.triangles.push_back({i, j, n + j});
-    sh.triangles.push_back({i, n + j, n + i});
-  }
-  for (int i = 1; i + 1 < n; ++i) {
-    sh.triangles.push_back({0, i + 1, i});              // cap at z0, facing −z
-    sh.triangles.push_back({n, n + i, n + i + 1});      // cap at z1, facing +z
-  }
-  s.shapes.push_back(sh);
-}
-
-// An axis-aligned box [lo, hi] as a closed mesh with outward normals.
-inline void addBox(spectral::Scene& s, Vec3 lo, Vec3 hi, int material) {
-  addPrism(s, {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}}, lo.z, hi.z, material);
 }
 
 inline spectral::Ray ray(Vec3 o, Vec3 d) {
@@ -109,6 +32,18 @@ inline spectral::Ray ray(Vec3 o, Vec3 d) {
   r.origin = o;
   r.dir = d.normalized();
   return r;
+}
+
+// Unpolarised Fresnel reflectance of light arriving from index n1 at n2, |cos θ_i| = |cosI|,
+// written out in double for the references (Born & Wolf §1.5.2); 1 beyond the critical angle.
+inline double fresnel(double cosI, double n1, double n2) {
+  cosI = std::min(std::fabs(cosI), 1.0);
+  const double s2 = (n1 / n2) * (n1 / n2) * (1 - cosI * cosI);
+  if (s2 >= 1) return 1;
+  const double cosT = std::sqrt(1 - s2);
+  const double rs = (n1 * cosI - n2 * cosT) / (n1 * cosI + n2 * cosT);
+  const double rp = (n2 * cosI - n1 * cosT) / (n2 * cosI + n1 * cosT);
+  return 0.5 * (rs * rs + rp * rp);
 }
 
 // Li of one ray with a fresh sampler.
@@ -120,6 +55,15 @@ spectral::SampledSpectrum<N> li(const spectral::Integrator<N>& integ, const spec
   const auto L = integ.Li(r, w, smp, c);
   if (counters) *counters += c;
   return L;
+}
+
+// Li of one ray through the scene, with its own EmbreeScene and integrator I<N> (Whitted, Hall).
+template <template <int> class I, int N>
+spectral::SampledSpectrum<N> traceOnce(const spectral::Scene& s, const spectral::Ray& r, const spectral::SampledWavelengths<N>& w,
+                                       spectral::RayCounters* counters = nullptr) {
+  const spectral::EmbreeScene geo(s);
+  const I<N> integ(s, geo);
+  return li<N>(integ, r, w, counters);
 }
 
 }  // namespace gt

@@ -23,23 +23,20 @@ V unit(const V& a) {
 }
 V toV(const Imath::V3f& v) { return {v.x, v.y, v.z}; }
 
-void checkHighlight(LocalModel model) {
+void checkHighlight(const LocalModel& model) {
   constexpr int W = 81, H = 81;
-  Scene s = planeFromAbove(Spectrum::constant(0.0f), W, H, 4.0f, 50.0f);
+  Scene s = build::planeFromAbove(Spectrum::constant(0.0f), W, H, 4.0f, 50.0f);
   s.materials[0].model = model;
   s.materials[0].ks = Spectrum::table({400, 700}, {0.3f, 0.8f});
   s.materials[0].m = 300;
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {1.5f, 2.0f, 0.5f};
-  pt.intensity = Spectrum::constant(3.0f);
-  s.lights = {pt};
+  const Vec3 lightPos{1.5f, 2.0f, 0.5f};
+  s.lights = {build::pointLight(lightPos, Spectrum::constant(3.0f))};
   const EmbreeScene geo(s);
   const LocalIntegrator<4> integ(s, geo);
   const auto w = SampledWavelengths<4>::sampleUniform(0.2f);
 
   // The mirror point: the camera mirrored below the plane, joined to the light.
-  const V C = toV(s.camera.position), Lp = toV(pt.position);
+  const V C = toV(s.camera.position), Lp = toV(lightPos);
   const double t = C.y / (C.y + Lp.y);
   const V M{C.x + t * (Lp.x - C.x), 0.0, C.z + t * (Lp.z - C.z)};
 
@@ -53,7 +50,7 @@ void checkHighlight(LocalModel model) {
       const V P = toV(hit.P);
       const V A = unit(sub(C, P)), Ld = unit(sub(Lp, P)), N{0, 1, 0};
       double c = 0.0;
-      if (model == LocalModel::Phong) {
+      if (std::holds_alternative<PhongModel>(model)) {
         const V R{2 * dot(N, A) * N.x - A.x, 2 * dot(N, A) * N.y - A.y, 2 * dot(N, A) * N.z - A.z};
         c = dot(Ld, R);
       } else {
@@ -88,5 +85,5 @@ void checkHighlight(LocalModel model) {
 
 }  // namespace
 
-TEST(Highlight, PhongPeakAtTheMirrorPoint) { checkHighlight(LocalModel::Phong); }
-TEST(Highlight, BlinnPhongPeakAtTheMirrorPoint) { checkHighlight(LocalModel::BlinnPhong); }
+TEST(Highlight, PhongPeakAtTheMirrorPoint) { checkHighlight(PhongModel{}); }
+TEST(Highlight, BlinnPhongPeakAtTheMirrorPoint) { checkHighlight(BlinnPhongModel{}); }

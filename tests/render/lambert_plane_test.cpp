@@ -22,16 +22,11 @@ Spectrum kdSpectrum() { return Spectrum::table({380, 500, 600, 780}, {0.2f, 0.7f
 }  // namespace
 
 TEST(LambertPlane, PointLightWithAttenuationPerPixel) {
-  Scene s = planeFromAbove(kdSpectrum(), 24, 20);
+  Scene s = build::planeFromAbove(kdSpectrum(), 24, 20);
   s.materials[0].ka = Spectrum::constant(0.25f);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::blackbody(6500).scaled(1e-8f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {0.7f, 2.5f, -0.4f};
-  pt.intensity = Spectrum::blackbody(3000).scaled(2e-6f);
-  pt.attenuation = {0.3f, 0.2f, 0.5f};
+  const Light amb = build::ambientLight(Spectrum::blackbody(6500).scaled(1e-8f));
+  const Vec3 lp{0.7f, 2.5f, -0.4f};
+  const Light pt = build::pointLight(lp, Spectrum::blackbody(3000).scaled(2e-6f), {0.3f, 0.2f, 0.5f});
   s.lights = {amb, pt};
   const EmbreeScene geo(s);
   const LocalIntegrator<8> integ(s, geo);
@@ -42,7 +37,7 @@ TEST(LambertPlane, PointLightWithAttenuationPerPixel) {
       Hit hit;
       const auto L = pixelRadiance(s, geo, integ, x, y, w, &hit);
       ASSERT_EQ(hit.shape, 0);
-      const double dx = pt.position.x - hit.P.x, dy = pt.position.y - hit.P.y, dz = pt.position.z - hit.P.z;
+      const double dx = lp.x - hit.P.x, dy = lp.y - hit.P.y, dz = lp.z - hit.P.z;
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double cosTheta = dy / r;  // N = +y
       const double f = 1.0 / (0.3 * r * r + 0.2 * r + 0.5);
@@ -58,17 +53,15 @@ TEST(LambertPlane, PointLightWithAttenuationPerPixel) {
 }
 
 TEST(LambertPlane, DirectionalLightIsUnattenuatedPerPixel) {
-  Scene s = planeFromAbove(kdSpectrum(), 20, 20);
-  Light d;
-  d.type = LightType::Directional;
-  d.direction = Imath::V3f(0.3f, -1.0f, 0.2f).normalized();
-  d.intensity = Spectrum::blackbody(5000).scaled(1e-6f);
-  d.attenuation = {1.0f, 1.0f, 1.0f};  // f(∞) = 1 whatever the coefficients
+  Scene s = build::planeFromAbove(kdSpectrum(), 20, 20);
+  // f(∞) = 1: a directional light has no attenuation.
+  const Vec3 dir = Imath::V3f(0.3f, -1.0f, 0.2f).normalized();
+  const Light d = build::directionalLight(dir, Spectrum::blackbody(5000).scaled(1e-6f));
   s.lights = {d};
   const EmbreeScene geo(s);
   const LocalIntegrator<16> integ(s, geo);
   const auto w = SampledWavelengths<16>::sampleUniform(0.11f);
-  const double cosTheta = -static_cast<double>(d.direction.y);  // the same everywhere
+  const double cosTheta = -static_cast<double>(dir.y);  // the same everywhere
   for (int y = 0; y < s.camera.height; ++y)
     for (int x = 0; x < s.camera.width; ++x) {
       const auto L = pixelRadiance(s, geo, integ, x, y, w);

@@ -1,4 +1,5 @@
-// Scenes for the local-model render tests: a plane y = 0 seen from above, lights chosen per test.
+// The local-model render tests look at build::planeFromAbove (tests/support/scene_builder.h)
+// through one pixel at a time.
 #pragma once
 #include <cmath>
 
@@ -6,33 +7,9 @@
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/local_integrator.h"
 #include "spectral/scene/scene.h"
+#include "tests/support/scene_builder.h"
 
 namespace spectral::test {
-
-// A w × h camera at (0, height, 0) looking straight down at the plane y = 0 (up = +z), a
-// Lambert material with k_d (index 0) on the plane.
-inline Scene planeFromAbove(const Spectrum& kd, int w = 16, int h = 16, float height = 4.0f, float fov = 60.0f) {
-  Scene s;
-  s.camera.position = {0, height, 0};
-  s.camera.lookAt = {0, 0, 0};
-  s.camera.up = {0, 0, 1};
-  s.camera.fovDeg = fov;
-  s.camera.width = w;
-  s.camera.height = h;
-  Material m;
-  m.name = "plane";
-  m.model = LocalModel::Lambert;
-  m.kd = kd;
-  s.materials = {m};
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.point = {0, 0, 0};
-  pl.normal = {0, 1, 0};
-  pl.material = 0;
-  pl.name = "plane";
-  s.shapes = {pl};
-  return s;
-}
 
 // The radiance the local integrator returns through the centre of pixel (x, y), and the hit.
 template <int N>

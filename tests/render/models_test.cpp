@@ -3,13 +3,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "spectral/models/ambient.h"
 #include "spectral/models/lambert.h"
-#include "spectral/models/light_incidence.h"
+#include "spectral/models/light_sources.h"
 #include "spectral/models/local_model.h"
 #include "spectral/models/phong.h"
 #include "spectral/models/shading_context.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
@@ -64,51 +66,49 @@ TEST(Models, PhongLocalModelSumsDiffuseAndHighlight) {
   const auto ctx = ShadingContext::make(N, A);
   const auto I = SampledSpectrum<4>(4.0f);
   // Light at the mirror direction: 0.5·cos45°·4 + 0.25·1·4.
-  const auto mirror = localLightTerm(LocalModel::Phong, c, ctx.withLight(Imath::V3f(-1, 1, 0).normalized()), I);
+  const auto mirror = localLightTerm(PhongModel{}, c, ctx.withLight(Imath::V3f(-1, 1, 0).normalized()), I);
   EXPECT_NEAR(mirror[0], 0.5f * std::sqrt(0.5f) * 4 + 1.0f, 1e-5);
   // Lambert ignores k_s.
-  const auto diffuse = localLightTerm(LocalModel::Lambert, c, ctx.withLight(Imath::V3f(-1, 1, 0).normalized()), I);
+  const auto diffuse = localLightTerm(LambertModel{}, c, ctx.withLight(Imath::V3f(-1, 1, 0).normalized()), I);
   EXPECT_NEAR(diffuse[0], 0.5f * std::sqrt(0.5f) * 4, 1e-5);
   // A light below the surface gives nothing, not even a highlight.
-  EXPECT_TRUE(localLightTerm(LocalModel::Phong, c, ctx.withLight(Imath::V3f(-1, -0.01f, 0).normalized()), I).isZero());
+  EXPECT_TRUE(localLightTerm(PhongModel{}, c, ctx.withLight(Imath::V3f(-1, -0.01f, 0).normalized()), I).isZero());
 }
 
+namespace {
+// What reaches P from a light: its one sample (k = 0, no jitter on a point-like light).
+std::optional<LightSample> incidence(const Light& l, const Imath::V3f& P) {
+  LightSample s;
+  if (!sampleLight(l, P, 0, 0.5f, 0.5f, s)) return std::nullopt;
+  return s;
+}
+}  // namespace
+
 TEST(Models, PointLightIncidenceUsesAttenuation) {
-  Light l;
-  l.type = LightType::Point;
-  l.position = {0, 4, 0};
-  l.attenuation = {0.5f, 0.25f, 2.0f};
-  const auto inc = lightIncidence(l, {0, 0, 3});
+  const Light l = build::pointLight({0, 4, 0}, Spectrum::constant(1.0f), {0.5f, 0.25f, 2.0f});
+  const auto inc = incidence(l, {0, 0, 3});
   ASSERT_TRUE(inc);
   EXPECT_NEAR(inc->distance, 5.0f, 1e-6);
   EXPECT_NEAR(inc->L.y, 0.8f, 1e-6);
   EXPECT_NEAR(inc->factor, 1.0f / (0.5f * 25 + 0.25f * 5 + 2), 1e-7);
-  EXPECT_FALSE(lightIncidence(l, l.position));  // no direction at the light itself
+  EXPECT_FALSE(incidence(l, l.as<PointLight>()->position));  // no direction at the light itself
 }
 
 TEST(Models, DirectionalAndSpotIncidence) {
-  Light d;
-  d.type = LightType::Directional;
-  d.direction = {0, -2, 0};
-  d.attenuation = {1, 1, 1};  // f(∞) = 1 whatever the coefficients
-  const auto di = lightIncidence(d, {5, 5, 5});
+  // f(∞) = 1: a directional light has no attenuation to set.
+  const auto di = incidence(build::directionalLight({0, -2, 0}, Spectrum::constant(1.0f)), {5, 5, 5});
   ASSERT_TRUE(di);
   EXPECT_FLOAT_EQ(di->factor, 1.0f);
   EXPECT_NEAR(di->L.y, 1.0f, 1e-6);
   EXPECT_TRUE(std::isinf(di->distance));
 
-  Light s;
-  s.type = LightType::Spot;
-  s.position = {0, 0, 0};
-  s.direction = {0, -1, 0};
-  s.spotExponent = 2;
-  s.spotAngleDeg = 30;
+  const Light s = build::spotLight({0, 0, 0}, {0, -1, 0}, 30, 2, Spectrum::constant(1.0f));
   // δ = 20°: cos²(20°); δ = 40° is outside α = 30°.
   const float d20 = 20 * std::numbers::pi_v<float> / 180;
-  const auto in = lightIncidence(s, {std::sin(d20), -std::cos(d20), 0});
+  const auto in = incidence(s, {std::sin(d20), -std::cos(d20), 0});
   ASSERT_TRUE(in);
   EXPECT_NEAR(in->factor, std::cos(d20) * std::cos(d20), 1e-6);
   const float d40 = 40 * std::numbers::pi_v<float> / 180;
-  EXPECT_EQ(lightIncidence(s, {std::sin(d40), -std::cos(d40), 0})->factor, 0.0f);
-  EXPECT_FALSE(lightIncidence(Light{LightType::Ambient}, {0, 0, 0}));
+  EXPECT_EQ(incidence(s, {std::sin(d40), -std::cos(d40), 0})->factor, 0.0f);
+  EXPECT_FALSE(incidence(build::ambientLight(Spectrum::constant(1.0f)), {0, 0, 0}));
 }

@@ -68,8 +68,8 @@ namespace {
 
 Scene constantScene() {
   Scene s = gt::baseScene(24, 16);
-  const int em = gt::addMaterial(s, gt::emitter(Spectrum::constant(1.0f)));
-  gt::addQuad(s, {-100, -100, 3}, {0, 200, 0}, {200, 0, 0}, em);  // fills the view
+  const int em = build::addMaterial(s, build::emitter(Spectrum::constant(1.0f)));
+  s.shapes.push_back(build::quad({-100, -100, 3}, {0, 200, 0}, {200, 0, 0}, em));  // fills the view
   return s;
 }
 
@@ -112,16 +112,10 @@ TEST(PixelFilter, SplattingAcrossTilesIsIndependentOfThreads) {
   // An image with edges: the pane scene of the transparency test would do; here the constant
   // emitter with a sphere in front of it, jittered samples, Mitchell (reaching 2 pixels).
   Scene s = constantScene();
-  Material d;
-  d.name = "grey";
-  d.model = LocalModel::Lambert;
+  Material d = build::lambert(Spectrum::constant(0.0f), "grey");
   d.ka = Spectrum::constant(0.5f);
-  const int dm = gt::addMaterial(s, d);
-  gt::addSphere(s, {0.3f, 0.2f, 0.0f}, 1.0f, dm);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.4f);
-  s.lights = {amb};
+  s.shapes.push_back(build::sphere({0.3f, 0.2f, 0.0f}, 1.0f, build::addMaterial(s, d)));
+  s.lights = {build::ambientLight(Spectrum::constant(0.4f))};
   Renderer one(s, filtered(PixelFilterSpec::mitchell(), 1)), two(s, filtered(PixelFilterSpec::mitchell(), 2));
   const Film a = one.render(), b = two.render();
   bool differsFromBox = false;

@@ -36,10 +36,10 @@ double nBK7(double lambdaNm) {
 Scene prismScene() {
   Scene s = gt::baseScene();
   s.render.algorithm = GlobalAlgorithm::Whitted;
-  Material g = gt::glass(1.5f);
+  Material g = build::glass(1.5f);
   g.ior = Ior::sellmeier({1.03961212, 0.231792344, 1.01046945}, {0.00600069867, 0.0200179144, 103.560653}, "N-BK7");
-  const int gm = gt::addMaterial(s, g);
-  gt::addPrism(s, {{-1.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, std::sqrt(3.0f)}}, -5.0f, 5.0f, gm);
+  const int gm = build::addMaterial(s, g);
+  s.shapes.push_back(build::prism({{-1.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, std::sqrt(3.0f)}}, -5.0f, 5.0f, gm));
   return s;
 }
 

@@ -8,55 +8,15 @@
 
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/local_integrator.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
 
 namespace {
 
-// The issue's example scene, built in code: a Phong sphere on a diffuse plane, ambient light
-// and a warm point light.
-Scene exampleScene(int w = 64, int h = 48) {
-  Scene s;
-  s.camera.position = {0, 1, -5};
-  s.camera.lookAt = {0, 1, 0};
-  s.camera.up = {0, 1, 0};
-  s.camera.fovDeg = 40;
-  s.camera.width = w;
-  s.camera.height = h;
-  Material red;
-  red.name = "red";
-  red.model = LocalModel::Phong;
-  red.ka = Spectrum::table({400, 600, 700}, {0.1f, 0.2f, 0.5f});
-  red.kd = red.ka;
-  red.ks = Spectrum::constant(0.3f);
-  red.m = 40;
-  Material floor;
-  floor.name = "floor";
-  floor.model = LocalModel::Lambert;
-  floor.ka = Spectrum::constant(0.8f);
-  floor.kd = Spectrum::constant(0.8f);
-  s.materials = {red, floor};
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.05f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {2, 4, -3};
-  pt.intensity = Spectrum::blackbody(3200).scaled(1.0f / 100.0f);
-  s.lights = {amb, pt};
-  Shape sp;
-  sp.type = ShapeType::Sphere;
-  sp.center = {0, 1, 0};
-  sp.radius = 1;
-  sp.material = 0;
-  Shape pl;
-  pl.type = ShapeType::Plane;
-  pl.point = {0, 0, 0};
-  pl.normal = {0, 1, 0};
-  pl.material = 1;
-  s.shapes = {sp, pl};
-  return s;
-}
+// The issue's example scene (build::sphereOnPlane): a Phong sphere on a diffuse plane, ambient
+// light and a warm point light.
+Scene exampleScene(int w = 64, int h = 48) { return build::sphereOnPlane(w, h, 1.0f / 100.0f); }
 
 RenderOptions noisyOptions(int threads) {
   RenderOptions o;
@@ -103,9 +63,7 @@ TEST(Render, PointInShadowGetsOnlyAmbient) {
   // The point (3, 0, 0) sees the light (the segment passes 2.06 from the centre).
   Scene s = exampleScene();
   s.lights[0].intensity = Spectrum::constant(0.2f);  // E_a
-  s.lights[1].position = {0, 5, 0};
-  s.lights[1].intensity = Spectrum::constant(2.0f);
-  s.lights[1].attenuation = {0, 0, 1};
+  s.lights[1] = build::pointLight({0, 5, 0}, Spectrum::constant(2.0f));
   s.materials[1].ka = Spectrum::constant(0.5f);
   s.materials[1].kd = Spectrum::constant(0.8f);
   const EmbreeScene geo(s);
@@ -134,7 +92,7 @@ TEST(Render, PointInShadowGetsOnlyAmbient) {
 
 TEST(Render, LightBehindTheSurfaceCastsNoShadowRay) {
   Scene s = exampleScene();
-  s.lights[1].position = {0, -3, 0};  // below the floor
+  s.lights[1].as<PointLight>()->position = {0, -3, 0};  // below the floor
   const EmbreeScene geo(s);
   const LocalIntegrator<4> integ(s, geo);
   Ray r;
@@ -157,23 +115,9 @@ TEST(Render, NoNanOrInfAnywhere) {
   Material tiny = s.materials[0];
   tiny.m = 1e-3f;
   s.materials.push_back(tiny);
-  Shape sp2;
-  sp2.type = ShapeType::Sphere;
-  sp2.center = {1.5f, 0.5f, 3};
-  sp2.radius = 0.5f;
-  sp2.material = 2;
-  s.shapes.push_back(sp2);
-  Light onFloor;
-  onFloor.type = LightType::Point;
-  onFloor.position = {0.5f, 0, 2};
-  onFloor.intensity = Spectrum::constant(1);
-  onFloor.attenuation = {1, 0, 0};  // 1/r²
-  s.lights.push_back(onFloor);
-  Light dir;
-  dir.type = LightType::Directional;
-  dir.direction = {0.3f, -1, 0.2f};
-  dir.intensity = Spectrum::constant(0.5f);
-  s.lights.push_back(dir);
+  s.shapes.push_back(build::sphere({1.5f, 0.5f, 3}, 0.5f, 2));
+  s.lights.push_back(build::pointLight({0.5f, 0, 2}, Spectrum::constant(1), {1, 0, 0}));  // 1/r²
+  s.lights.push_back(build::directionalLight({0.3f, -1, 0.2f}, Spectrum::constant(0.5f)));
   for (int n : {4, 8, 16})
     for (auto mode : {WavelengthSampling::Visible, WavelengthSampling::Uniform, WavelengthSampling::Even}) {
       RenderOptions o = noisyOptions(2);
@@ -232,7 +176,8 @@ TEST(Render, RejectsBadOptionsAndUnsupportedModels) {
   EXPECT_THROW(Renderer(s, o), std::invalid_argument);
   o.spp = 1;
   // Since issue 3 every local model is evaluated: none is rejected any more.
-  for (LocalModel m : {LocalModel::Lambert, LocalModel::Phong, LocalModel::BlinnPhong, LocalModel::Blinn, LocalModel::OpenGL}) {
+  for (const LocalModel& m : {LocalModel{LambertModel{}}, LocalModel{PhongModel{}}, LocalModel{BlinnPhongModel{}},
+                              LocalModel{BlinnModel{}}, LocalModel{OpenGLModel{}}}) {
     Scene t = exampleScene();
     t.materials[0].model = m;
     t.materials[0].ior = Ior::constant(1.5);

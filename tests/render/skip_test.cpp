@@ -2,16 +2,14 @@
 // the cut-off's stated bound), less work counted in RayCounters.
 #include <gtest/gtest.h>
 
-#include "spectral/color/colorimetry.h"
-
 #include <cmath>
 
-#include "local_test_util.h"
+#include "spectral/color/colorimetry.h"
 #include "spectral/render/renderer.h"
 #include "spectral/render/scene_analysis.h"
+#include "tests/support/scene_builder.h"
 
 using namespace spectral;
-using namespace spectral::test;
 
 namespace {
 
@@ -52,28 +50,14 @@ SkipOptions none() {
 
 // A spectral scene (not separable): a phong sphere on a plane, a narrow spot and a light below.
 Scene spotScene() {
-  Scene s = planeFromAbove(Spectrum::table({400, 700}, {0.8f, 0.3f}), 40, 30, 5.0f, 60.0f);
-  s.materials[0].model = LocalModel::Phong;
+  Scene s = build::planeFromAbove(Spectrum::table({400, 700}, {0.8f, 0.3f}), 40, 30, 5.0f, 60.0f);
+  s.materials[0].model = PhongModel{};
   s.materials[0].ks = Spectrum::constant(0.3f);
   s.materials[0].m = 30;
-  Shape ball;
-  ball.type = ShapeType::Sphere;
-  ball.center = {0.5f, 0.5f, 0.3f};
-  ball.radius = 0.5f;
-  ball.material = 0;
-  s.shapes.push_back(ball);
-  Light spot;
-  spot.type = LightType::Spot;
-  spot.position = {0, 3, 0};
-  spot.direction = {0, -1, 0};
-  spot.spotAngleDeg = 15;
-  spot.spotExponent = 2;
-  spot.intensity = Spectrum::blackbody(3500).scaled(1e-3f);  // peak ≈ 2
-  Light below;  // under the plane: reaches nothing the camera sees on the plane
-  below.type = LightType::Point;
-  below.position = {0, -2, 0};
-  below.intensity = Spectrum::constant(1.0f);
-  s.lights = {spot, below};
+  s.shapes.push_back(build::sphere({0.5f, 0.5f, 0.3f}, 0.5f, 0));
+  s.lights = {build::spotLight({0, 3, 0}, {0, -1, 0}, 15, 2, Spectrum::blackbody(3500).scaled(1e-3f)),  // peak ≈ 2
+              // under the plane: reaches nothing the camera sees on the plane
+              build::pointLight({0, -2, 0}, Spectrum::constant(1.0f))};
   return s;
 }
 
@@ -93,13 +77,8 @@ TEST(Skip, LightsThatCannotReachGetNoShadowRay) {
 
 TEST(Skip, FaintLightsBelowTheCutOff) {
   Scene s = spotScene();
-  s.lights[0].spotAngleDeg = 80;
-  Light far;
-  far.type = LightType::Point;
-  far.position = {30, 4, 0};
-  far.intensity = Spectrum::constant(1.0f);
-  far.attenuation = {1.0f, 0.0f, 0.0f};  // 1/r²: about 1e-3 on the plane
-  s.lights.push_back(far);
+  s.lights[0].as<SpotLight>()->angleDeg = 80;
+  s.lights.push_back(build::pointLight({30, 4, 0}, Spectrum::constant(1.0f), {1.0f, 0.0f, 0.0f}));  // 1/r²: about 1e-3 on the plane
   const Result exact = render(s, none());
   s.render.lightCutoff = 2e-3f;
   SkipOptions on = none();
@@ -145,10 +124,7 @@ TEST(Skip, SeparableScenesAreShadedAtOneWavelength) {
   Scene s = spotScene();
   s.materials[0].kd = Spectrum::constant(0.6f);
   s.lights[1].intensity = Spectrum::blackbody(3500).scaled(3e-4f);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::blackbody(3500).scaled(1e-5f);
-  s.lights.push_back(amb);
+  s.lights.push_back(build::ambientLight(Spectrum::blackbody(3500).scaled(1e-5f)));
   Fog f;
   f.color = Spectrum::blackbody(3500).scaled(2e-5f);
   f.nearDistance = 3;

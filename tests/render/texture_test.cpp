@@ -13,17 +13,11 @@ using namespace spectral;
 using namespace spectral::test;
 
 namespace {
-Light overhead() {
-  Light d;
-  d.type = LightType::Directional;
-  d.direction = {0, -1, 0};
-  d.intensity = Spectrum::constant(1.0f);
-  return d;
-}
+Light overhead() { return build::directionalLight({0, -1, 0}, Spectrum::constant(1.0f)); }
 }  // namespace
 
 TEST(Texture, CheckerOnAPlaneAlternates) {
-  Scene s = planeFromAbove(Spectrum::constant(0.0f), 32, 32, 4.0f, 60.0f);
+  Scene s = build::planeFromAbove(Spectrum::constant(0.0f), 32, 32, 4.0f, 60.0f);
   auto chk = std::make_shared<SurfaceTexture>();
   chk->kind = SurfaceTexture::Kind::Checker;
   chk->a = Spectrum::constant(0.2f);
@@ -64,19 +58,10 @@ TEST(Texture, ImageOnAQuadShowsItsTexels) {
     const float c1 = 0.004f * (static_cast<float>(i) - 3.5f);
     tex->texels.push_back(SigmoidPolynomial{0.0f, c1, -1.0f + 0.3f * static_cast<float>(i) - 550.0f * c1});
   }
-  Scene s = planeFromAbove(Spectrum::constant(0.0f), 48, 48, 3.0f, 60.0f);
-  Shape q;
-  q.type = ShapeType::Quad;
-  q.corner = {-1.0f, 0.01f, -0.5f};
-  q.edge1 = {2, 0, 0};
-  q.edge2 = {0, 0, 1};
-  q.material = 1;
-  Material m;
-  m.name = "img";
-  m.model = LocalModel::Lambert;
+  Scene s = build::planeFromAbove(Spectrum::constant(0.0f), 48, 48, 3.0f, 60.0f);
+  Material m = build::lambert(Spectrum::constant(0.0f), "img");
   m.kdTexture = tex;
-  s.materials.push_back(m);
-  s.shapes.push_back(q);
+  s.shapes.push_back(build::quad({-1.0f, 0.01f, -0.5f}, {2, 0, 0}, {0, 0, 1}, build::addMaterial(s, m)));
   s.lights = {overhead()};
   const EmbreeScene geo(s);
   const LocalIntegrator<4> integ(s, geo);

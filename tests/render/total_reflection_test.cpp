@@ -23,27 +23,17 @@ Scene porro(float n, GlobalAlgorithm algo) {
   Scene s = gt::baseScene();
   s.render.algorithm = algo;
   s.render.maxDepth = 3;
-  Material g = gt::glass(n, 1.0f, algo == GlobalAlgorithm::Hall ? 1.0f : 0.0f);
+  Material g = build::glass(n, 1.0f, algo == GlobalAlgorithm::Hall ? 1.0f : 0.0f);
   g.optics.hallTransmission = HallTransmissionCoefficient::Kt;
-  const int gm = gt::addMaterial(s, g);
-  const int em = gt::addMaterial(s, gt::emitter(Spectrum::constant(3.0f)));
+  const int gm = build::addMaterial(s, g);
+  const int em = build::addMaterial(s, build::emitter(Spectrum::constant(3.0f)));
   // Cross-section: right angle at the origin, legs along +x and +y, hypotenuse (2, 0)–(0, 2).
-  gt::addPrism(s, {{0.0f, 0.0f}, {2.0f, 0.0f}, {0.0f, 2.0f}}, -3.0f, 3.0f, gm);
+  s.shapes.push_back(build::prism({{0.0f, 0.0f}, {2.0f, 0.0f}, {0.0f, 2.0f}}, -3.0f, 3.0f, gm));
   // The emitter left of the prism, facing +x, 0 ≤ y ≤ 3: it catches the totally reflected ray
   // (at y = 1.5) but not the one the hypotenuse refracts for n = 1.3 (up and left at 66.8° from
   // its normal: at x = −4 it is at y = 12.7).
-  gt::addQuad(s, {-4, 0, -50}, {0, 3, 0}, {0, 0, 100}, em);
+  s.shapes.push_back(build::quad({-4, 0, -50}, {0, 3, 0}, {0, 0, 100}, em));
   return s;
-}
-
-// Unpolarised Fresnel reflectance, written out (Born & Wolf §1.5.2).
-double fresnel(double cosI, double n1, double n2) {
-  const double s2 = (n1 / n2) * (n1 / n2) * (1 - cosI * cosI);
-  if (s2 >= 1) return 1;
-  const double cosT = std::sqrt(1 - s2);
-  const double rs = (n1 * cosI - n2 * cosT) / (n1 * cosI + n2 * cosT);
-  const double rp = (n2 * cosI - n1 * cosT) / (n2 * cosI + n1 * cosT);
-  return 0.5 * (rs * rs + rp * rp);
 }
 
 const Ray kIn = gt::ray({0.5f, -2.0f, 0.0f}, {0, 1, 0});
@@ -70,11 +60,8 @@ TEST(TotalReflection, ChainReflectsAtTheHypotenuseOnlyBeyondTheCriticalAngle) {
 TEST(TotalReflection, HallReflectsEverythingAtTheHypotenuse) {
   const auto w = SampledWavelengths<4>::even(0.5f);
   {
-    const Scene s = porro(1.5f, GlobalAlgorithm::Hall);
-    const EmbreeScene geo(s);
-    const HallIntegrator<4> integ(s, geo);
     RayCounters rc;
-    const auto L = gt::li<4>(integ, kIn, w, &rc);
+    const auto L = gt::traceOnce<HallIntegrator>(porro(1.5f, GlobalAlgorithm::Hall), kIn, w, &rc);
     const double r0 = std::pow(0.5 / 2.5, 2.0);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(L[i], (1 - r0) * (1 - r0) * 3.0, 1e-4);  // float rounding
     // Refracted rays: the entry and the exit through the left leg; none at the hypotenuse (its
@@ -82,22 +69,16 @@ TEST(TotalReflection, HallReflectsEverythingAtTheHypotenuse) {
     EXPECT_EQ(rc.refracted, 2u);
   }
   {
-    const Scene s = porro(1.3f, GlobalAlgorithm::Hall);
-    const EmbreeScene geo(s);
-    const HallIntegrator<4> integ(s, geo);
     RayCounters rc;
-    const auto L = gt::li<4>(integ, kIn, w, &rc);
+    const auto L = gt::traceOnce<HallIntegrator>(porro(1.3f, GlobalAlgorithm::Hall), kIn, w, &rc);
     const double r0 = std::pow(0.3 / 2.3, 2.0);
-    const double rf = fresnel(std::cos(std::numbers::pi / 4), 1.3, 1.0);
+    const double rf = gt::fresnel(std::cos(std::numbers::pi / 4), 1.3, 1.0);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(L[i], (1 - r0) * rf * (1 - r0) * 3.0, 1e-4);
     EXPECT_GE(rc.refracted, 3u);  // the hypotenuse refracts too
   }
 }
 
 TEST(TotalReflection, WhittedSendsTheTransmittedShareAlongR) {
-  const Scene s = porro(1.5f, GlobalAlgorithm::Whitted);
-  const EmbreeScene geo(s);
-  const WhittedIntegrator<4> integ(s, geo);
-  const auto L = gt::li<4>(integ, kIn, SampledWavelengths<4>::even(0.5f));
+  const auto L = gt::traceOnce<WhittedIntegrator>(porro(1.5f, GlobalAlgorithm::Whitted), kIn, SampledWavelengths<4>::even(0.5f));
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(L[i], 3.0f, 1e-5f);
 }

@@ -23,10 +23,7 @@ Scene scene(TransparencyMode mode, bool withQuad, bool transmits, GlobalAlgorith
   Scene s = gt::baseScene(64, 64);
   s.render.algorithm = algo;
   s.camera.fovDeg = 20.0f;
-  Material q;
-  q.name = "pane";
-  q.model = LocalModel::Lambert;
-  q.kd = Spectrum::table({360, 830}, {0.8f, 0.3f});
+  Material q = build::lambert(Spectrum::table({360, 830}, {0.8f, 0.3f}), "pane");
   q.ka = Spectrum::constant(0.2f);
   q.ior = Ior::constant(1.5f);
   q.hasIor = true;
@@ -34,18 +31,11 @@ Scene scene(TransparencyMode mode, bool withQuad, bool transmits, GlobalAlgorith
     q.optics.setKt(ktConst >= 0.0f ? Spectrum::constant(ktConst) : kKt);
     q.optics.transparency = mode;
   }
-  const int qm = gt::addMaterial(s, q);
-  const int em = gt::addMaterial(s, gt::emitter(Spectrum::table({360, 830}, {0.5f, 1.5f})));
-  if (withQuad) gt::addQuad(s, {-10, -10, 0}, {0, 20, 0}, {20, 0, 0}, qm);  // faces −z, the camera
-  gt::addQuad(s, {-50, -50, 5}, {0, 100, 0}, {100, 0, 0}, em);
-  Light amb;
-  amb.type = LightType::Ambient;
-  amb.intensity = Spectrum::constant(0.1f);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {1, 2, -4};
-  pt.intensity = Spectrum::constant(8.0f);
-  s.lights = {amb, pt};
+  const int qm = build::addMaterial(s, q);
+  const int em = build::addMaterial(s, build::emitter(Spectrum::table({360, 830}, {0.5f, 1.5f})));
+  if (withQuad) s.shapes.push_back(build::quad({-10, -10, 0}, {0, 20, 0}, {20, 0, 0}, qm));  // faces −z, the camera
+  s.shapes.push_back(build::quad({-50, -50, 5}, {0, 100, 0}, {100, 0, 0}, em));
+  s.lights = {build::ambientLight(Spectrum::constant(0.1f)), build::pointLight({1, 2, -4}, Spectrum::constant(8.0f))};
   return s;
 }
 
@@ -155,21 +145,14 @@ TEST(Transparency, LocalTransmissionHighlightIsKtCosPOfTV) {
   // direction (Snell, written out here in double), V the unit vector to the light.
   Scene s = gt::baseScene();
   s.render.algorithm = GlobalAlgorithm::Local;
-  Material q;
-  q.name = "pane";
-  q.model = LocalModel::Lambert;
+  Material q = build::lambert(Spectrum::constant(0.0f), "pane");
   q.ior = Ior::constant(1.5f);
   q.hasIor = true;
   q.optics.setKt(kKt);
   q.optics.p = 8.0f;
-  gt::addMaterial(s, q);
-  gt::addQuad(s, {-10, -10, 0}, {0, 20, 0}, {20, 0, 0}, 0);
-  Light pt;
-  pt.type = LightType::Point;
-  pt.position = {0.4f, 0.3f, 3.0f};
-  pt.intensity = Spectrum::constant(5.0f);
-  pt.attenuation = {0.1f, 0.0f, 1.0f};
-  s.lights = {pt};
+  build::addMaterial(s, q);
+  s.shapes.push_back(build::quad({-10, -10, 0}, {0, 20, 0}, {20, 0, 0}, 0));
+  s.lights = {build::pointLight({0.4f, 0.3f, 3.0f}, Spectrum::constant(5.0f), {0.1f, 0.0f, 1.0f})};
   const EmbreeScene geo(s);
   auto integ = makeGlobalIntegrator<8>(s, geo, {});
   const auto w = SampledWavelengths<8>::even(0.5f);

@@ -26,29 +26,33 @@ TEST(LocalKeys, EveryLightType) {
   ]})",
                              "t.json");
   ASSERT_EQ(s.lights.size(), 7u);
-  EXPECT_EQ(s.lights[1].type, LightType::Point);
-  EXPECT_FLOAT_EQ(s.lights[1].glAmbient.constantValue(), 0.2f);
-  ASSERT_TRUE(s.lights[1].glDiffuse && s.lights[1].glSpecular);
-  EXPECT_FLOAT_EQ(s.lights[1].glDiffuse->constantValue(), 0.5f);
-  EXPECT_EQ(s.lights[1].attenuation[0], 1.0f);
-  EXPECT_EQ(s.lights[3].type, LightType::Spot);
-  EXPECT_FLOAT_EQ(s.lights[3].spotAngleDeg, 25.0f);
+  ASSERT_TRUE(s.lights[1].is<PointLight>());
+  EXPECT_FLOAT_EQ(s.lights[1].opengl.ambient.constantValue(), 0.2f);
+  ASSERT_TRUE(s.lights[1].opengl.diffuse && s.lights[1].opengl.specular);
+  EXPECT_FLOAT_EQ(s.lights[1].opengl.diffuse->constantValue(), 0.5f);
+  EXPECT_EQ(s.lights[1].as<PointLight>()->attenuation.c[0], 1.0f);
+  ASSERT_TRUE(s.lights[3].is<SpotLight>());
+  EXPECT_FLOAT_EQ(s.lights[3].as<SpotLight>()->angleDeg, 25.0f);
   const Light& g = s.lights[4];
-  EXPECT_EQ(g.type, LightType::Goniometric);
+  ASSERT_TRUE(g.is<GoniometricLight>());
   EXPECT_EQ(g.name, "lamp");
-  ASSERT_TRUE(g.goniometric);
-  EXPECT_FLOAT_EQ(g.goniometric->maxValue, 200.0f);  // 100 × multiplier 2
-  EXPECT_NEAR(g.direction.y, -1.0f, 1e-6f);         // γ = 0° points down by default
-  EXPECT_NEAR(g.reference.dot(g.direction), 0.0f, 1e-6f);
+  const GoniometricLight& gp = *g.as<GoniometricLight>();
+  ASSERT_TRUE(gp.table);
+  EXPECT_FLOAT_EQ(gp.table->maxValue, 200.0f);  // 100 × multiplier 2
+  EXPECT_NEAR(gp.direction.y, -1.0f, 1e-6f);     // γ = 0° points down by default
+  EXPECT_NEAR(gp.reference.dot(gp.direction), 0.0f, 1e-6f);
   const Light& d = s.lights[5];
-  EXPECT_EQ(d.type, LightType::Area);
-  EXPECT_EQ(d.areaShape, AreaLightShape::Disc);
-  EXPECT_FLOAT_EQ(d.radius, 0.5f);
-  EXPECT_EQ(d.samples, 9);
+  ASSERT_TRUE(d.is<AreaLight>());
+  const AreaLight& da = *d.as<AreaLight>();
+  ASSERT_TRUE(std::holds_alternative<DiscEmitter>(da.emitter));
+  EXPECT_FLOAT_EQ(std::get<DiscEmitter>(da.emitter).radius, 0.5f);
+  EXPECT_EQ(da.samples, 9);
   const Light& q = s.lights[6];
-  EXPECT_EQ(q.areaShape, AreaLightShape::Quad);
-  EXPECT_TRUE(q.twoSided);
-  EXPECT_NEAR(q.direction.y, -1.0f, 1e-6f);  // edge1 × edge2 = x × z = −y
+  ASSERT_TRUE(q.is<AreaLight>());
+  const AreaLight& qa = *q.as<AreaLight>();
+  EXPECT_TRUE(std::holds_alternative<QuadEmitter>(qa.emitter));
+  EXPECT_TRUE(qa.twoSided);
+  EXPECT_NEAR(qa.normal().y, -1.0f, 1e-6f);  // edge1 × edge2 = x × z = −y
 }
 
 TEST(LocalKeys, MaterialsOfEveryModel) {
@@ -66,21 +70,25 @@ TEST(LocalKeys, MaterialsOfEveryModel) {
                              "t.json");
   ASSERT_EQ(s.materials.size(), 9u);
   EXPECT_EQ(s.materials[1].m, 10000.0f);
-  EXPECT_EQ(s.materials[2].model, LocalModel::BlinnPhong);
+  EXPECT_TRUE(std::holds_alternative<BlinnPhongModel>(s.materials[2].model));
   const Material& glass = s.materials[3];
-  EXPECT_EQ(glass.distribution, MicrofacetDistribution::Gaussian);
+  ASSERT_TRUE(std::holds_alternative<BlinnModel>(glass.model));
+  EXPECT_EQ(std::get<BlinnModel>(glass.model).distribution, MicrofacetDistribution::Gaussian);
+  EXPECT_FLOAT_EQ(std::get<BlinnModel>(glass.model).roughness, 0.2f);
   EXPECT_TRUE(glass.hasIor);
   EXPECT_NEAR(glass.ior.n(587.56), 1.5168, 1e-4);  // N-BK7's n_d (Schott)
   EXPECT_FALSE(glass.ior.isConductor());
   EXPECT_TRUE(s.materials[4].ior.isConductor());
-  EXPECT_EQ(s.materials[4].distribution, MicrofacetDistribution::TrowbridgeReitz);
+  ASSERT_TRUE(std::holds_alternative<BlinnModel>(s.materials[4].model));
+  EXPECT_EQ(std::get<BlinnModel>(s.materials[4].model).distribution, MicrofacetDistribution::TrowbridgeReitz);
   const Material& metal = s.materials[5];
-  EXPECT_EQ(metal.distribution, MicrofacetDistribution::Beckmann);  // the default
+  ASSERT_TRUE(std::holds_alternative<BlinnModel>(metal.model));
+  EXPECT_EQ(std::get<BlinnModel>(metal.model).distribution, MicrofacetDistribution::Beckmann);  // the default
   EXPECT_TRUE(metal.ior.isConductor());
   EXPECT_NEAR(metal.ior.k(500), 3.5, 1e-6);
   EXPECT_NEAR(s.materials[6].ior.n(550), 0.75, 1e-3);  // halfway along the table
   EXPECT_NEAR(s.materials[6].ior.k(550), 3.0, 1e-3);
-  EXPECT_EQ(s.materials[7].model, LocalModel::OpenGL);
+  EXPECT_TRUE(std::holds_alternative<OpenGLModel>(s.materials[7].model));
   const Material& chk = s.materials[8];
   ASSERT_TRUE(chk.kdTexture);
   EXPECT_EQ(chk.kdTexture->kind, SurfaceTexture::Kind::Checker);

@@ -28,8 +28,13 @@ std::string withObject(const std::string& object) {
   return "{" + kMaterials + "\n \"objects\": [\n  " + object + "\n ]}";
 }
 
+// A scene with one sphere of material "red", its centre and radius as written.
+std::string withSphere(const std::string& center, const std::string& radius) {
+  return withObject(R"({"type": "sphere", "center": )" + center + R"(, "radius": )" + radius + R"(, "material": "red"})");
+}
+
 TEST(SceneErrors, WhatNamesFileLineColumnAndPath) {
-  const std::string text = withObject(R"({"type": "sphere", "center": [0, 0, 0], "radius": -1, "material": "red"})");
+  const std::string text = withSphere("[0, 0, 0]", "-1");
   const SceneError e = sceneError(text);
   const TextPosition p = positionOf(text, "-1");
   EXPECT_EQ(std::string(e.what()), "test.json:" + std::to_string(p.line) + ":" + std::to_string(p.column) +
@@ -88,26 +93,20 @@ TEST(SceneErrors, MissingKeys) {
 }
 
 TEST(SceneErrors, NonFiniteAndOutOfRangeNumbers) {
-  expectError(withObject(R"({"type": "sphere", "center": [0, 0, 0], "radius": 1e999, "material": "red"})"),
-              "/objects/0/radius", "1e999", "out of range; expected a finite number");
-  expectError(withObject(R"({"type": "sphere", "center": [0, -1e400, 0], "radius": 1, "material": "red"})"),
-              "/objects/0/center/1", "-1e400", "out of range");
+  expectError(withSphere("[0, 0, 0]", "1e999"), "/objects/0/radius", "1e999", "out of range; expected a finite number");
+  expectError(withSphere("[0, -1e400, 0]", "1"), "/objects/0/center/1", "-1e400", "out of range");
   // Finite as a double but not as a float.
-  expectError(withObject(R"({"type": "sphere", "center": [0, 0, 1e39], "radius": 1, "material": "red"})"),
-              "/objects/0/center/2", "1e39", "single precision");
+  expectError(withSphere("[0, 0, 1e39]", "1"), "/objects/0/center/2", "1e39", "single precision");
   expectError(R"({"camera": {"fov": "wide"}})", "/camera/fov", "\"wide\"", "expected a number, found a string");
   expectError(R"({"camera": {"fov": 180}})", "/camera/fov", "180", "0 < fov < 180");
 }
 
 TEST(SceneErrors, Geometry) {
-  expectError(withObject(R"({"type": "sphere", "center": [0, 0, 0], "radius": -2.5, "material": "red"})"),
-              "/objects/0/radius", "-2.5", "expected a positive radius, found -2.5");
-  expectError(withObject(R"({"type": "sphere", "center": [0, 0, 0], "radius": 0, "material": "red"})"),
-              "/objects/0/radius", "0, \"material\"", "expected a positive radius");
+  expectError(withSphere("[0, 0, 0]", "-2.5"), "/objects/0/radius", "-2.5", "expected a positive radius, found -2.5");
+  expectError(withSphere("[0, 0, 0]", "0"), "/objects/0/radius", "0, \"material\"", "expected a positive radius");
   expectError(withObject(R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0], "material": "red"})"),
               "/objects/0/normal", "[0, 0, 0], \"material\"", "non-zero length");
-  expectError(withObject(R"({"type": "sphere", "center": [0, 0], "radius": 1, "material": "red"})"),
-              "/objects/0/center", "[0, 0]", "expected an array of 3 numbers");
+  expectError(withSphere("[0, 0]", "1"), "/objects/0/center", "[0, 0]", "expected an array of 3 numbers");
   expectError(withObject(R"({"type": "quad", "corner": [0, 0, 0], "edge1": [1, 0, 0], "edge2": [2, 0, 0], "material": "red"})"),
               "/objects/0/edge2", "[2, 0, 0]", "non-zero area");
   expectError(withObject(R"({"type": "quad", "points": [[0, 0, 0], [1, 0, 0], [1, 1, 5], [0, 1, 0]], "material": "red"})"),

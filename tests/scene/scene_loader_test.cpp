@@ -31,7 +31,7 @@ TEST(SceneLoader, DemoScene) {
   ASSERT_EQ(s.materials.size(), 2u);  // "red" and the plane's inline material
   const Material& red = s.materials[0];
   EXPECT_EQ(red.name, "red");
-  EXPECT_EQ(red.model, LocalModel::Phong);
+  EXPECT_TRUE(std::holds_alternative<PhongModel>(red.model));
   EXPECT_FLOAT_EQ(red.ks(550.0f), 0.3f);
   EXPECT_FLOAT_EQ(red.m, 40.0f);
   // kd = rgb (0.5, 0.1, 0.1) lifted to a reflectance: red, so long wavelengths reflect most.
@@ -48,20 +48,21 @@ TEST(SceneLoader, DemoScene) {
 
   ASSERT_EQ(s.lights.size(), 2u);
   const Light& amb = s.lights[0];
-  EXPECT_EQ(amb.type, LightType::Ambient);
+  EXPECT_TRUE(amb.is<AmbientLight>());
   // D65 × 0.05: luminance 0.05 of the film's white; the CIE table's shape, 117.812 at 460 nm
   // against 100.000 at 560 nm (CIE 015:2018 Table 5).
   EXPECT_NEAR(emissionToXyz(amb.intensity).y, 0.05, 0.05 * 1e-5);
   EXPECT_NEAR(amb.intensity(460.0f) / amb.intensity(560.0f), 1.17812, 1e-5);
   const Light& pt = s.lights[1];
-  EXPECT_EQ(pt.type, LightType::Point);
+  ASSERT_TRUE(pt.is<PointLight>());
+  const PointLight& ptp = *pt.as<PointLight>();
   EXPECT_EQ(pt.name, "lights[1]");
-  EXPECT_EQ(pt.position, Vec3(2, 4, -3));
+  EXPECT_EQ(ptp.position, Vec3(2, 4, -3));
   EXPECT_NEAR(emissionToXyz(pt.intensity).y, 1.0, 1e-5);
   const double k = pt.intensity(555.0f) / planckRef(555, 3200);
   for (double nm : {400.0, 480.0, 650.0, 780.0}) EXPECT_NEAR(pt.intensity(float(nm)) / planckRef(nm, 3200) / k, 1.0, 1e-5);
-  EXPECT_EQ(pt.attenuation, (std::array<float, 3>{0, 0, 1}));
-  EXPECT_FLOAT_EQ(pt.attenuationAt(7.0f), 1.0f);
+  EXPECT_EQ(ptp.attenuation.c, (std::array<float, 3>{0, 0, 1}));
+  EXPECT_FLOAT_EQ(ptp.attenuation.at(7.0f), 1.0f);
 
   ASSERT_EQ(s.shapes.size(), 2u);
   EXPECT_EQ(s.shapes[0].type, ShapeType::Sphere);
@@ -104,17 +105,18 @@ TEST(SceneLoader, EveryKeyAndType) {
   EXPECT_EQ(s.description, "all of it");
   EXPECT_EQ(s.camera.up, Vec3(0, 0, 1));  // normalised
   EXPECT_EQ(s.camera.width, 64);
-  EXPECT_EQ(s.materials[0].model, LocalModel::BlinnPhong);
+  EXPECT_TRUE(std::holds_alternative<BlinnPhongModel>(s.materials[0].model));
   EXPECT_FLOAT_EQ(s.materials[0].ks(550.0f), 0.5f);
   EXPECT_FALSE(s.materials[0].emission.isZero());
-  EXPECT_EQ(s.materials[1].model, LocalModel::Lambert);
-  EXPECT_EQ(s.lights[0].type, LightType::Directional);
+  EXPECT_TRUE(std::holds_alternative<LambertModel>(s.materials[1].model));
+  ASSERT_TRUE(s.lights[0].is<DirectionalLight>());
   EXPECT_EQ(s.lights[0].name, "sun");
-  EXPECT_EQ(s.lights[0].direction, Vec3(0, -1, 0));
-  EXPECT_EQ(s.lights[1].type, LightType::Spot);
-  EXPECT_FLOAT_EQ(s.lights[1].spotExponent, 8.0f);
-  EXPECT_FLOAT_EQ(s.lights[1].spotAngleDeg, 30.0f);
-  EXPECT_FLOAT_EQ(s.lights[1].attenuationAt(2.0f), 0.25f);  // 1/(1·r²)
+  EXPECT_EQ(s.lights[0].as<DirectionalLight>()->direction, Vec3(0, -1, 0));
+  ASSERT_TRUE(s.lights[1].is<SpotLight>());
+  const SpotLight& spot = *s.lights[1].as<SpotLight>();
+  EXPECT_FLOAT_EQ(spot.exponent, 8.0f);
+  EXPECT_FLOAT_EQ(spot.angleDeg, 30.0f);
+  EXPECT_FLOAT_EQ(spot.attenuation.at(2.0f), 0.25f);  // 1/(1·r²)
   EXPECT_EQ(s.shapes[0].type, ShapeType::Mesh);
   EXPECT_EQ(s.shapes[0].normals[0], Vec3(0, 0, 1));
   EXPECT_EQ(s.shapes[1].type, ShapeType::Quad);

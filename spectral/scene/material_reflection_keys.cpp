@@ -1,5 +1,6 @@
-// The local models' material keys (FORMAT.md, "Materials"): model, ka, kd, ks, m, emission, and
-// for the blinn model distribution, roughness; the interface's index ior, or n (and k).
+// The material keys of reflection (FORMAT.md, "Materials"): model, ka, kd, ks, m, emission, each
+// model's own keys (models/local/*.h: blinn's distribution, roughness); the interface's index
+// ior, or n (and k).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -7,14 +8,52 @@
 #include "../color/ior_catalog.h"
 #include "json_locator.h"
 #include "material_keys.h"
-#include "scene_parts.h"
+#include "part_parsers.h"
 
 namespace spectral {
 
 namespace {
 
-const std::vector<std::string> kModels{"lambert", "phong", "blinn-phong", "blinn", "opengl"};
-const std::vector<std::string> kDistributions{"gaussian", "beckmann", "trowbridge-reitz"};
+template <size_t I = 0>
+void modelNames(std::vector<std::string>& out) {
+  if constexpr (I < std::variant_size_v<LocalModel>) {
+    out.emplace_back(std::variant_alternative_t<I, LocalModel>::kName);
+    modelNames<I + 1>(out);
+  }
+}
+
+// The keys of every model (e.g. blinn's distribution, roughness), each with its model.
+struct ModelKey {
+  std::string key;
+  size_t model;
+  const char* title;
+};
+template <size_t I = 0>
+void modelKeys(std::vector<ModelKey>& out) {
+  if constexpr (I < std::variant_size_v<LocalModel>) {
+    using T = std::variant_alternative_t<I, LocalModel>;
+    for (const std::string& k : T::keys()) out.push_back({k, I, T::kTitle});
+    modelKeys<I + 1>(out);
+  }
+}
+
+template <size_t I = 0>
+LocalModel parseModel(size_t index, const ObjectReader& r) {
+  if constexpr (I < std::variant_size_v<LocalModel>) {
+    if (index == I) return std::variant_alternative_t<I, LocalModel>::parse(r);
+    return parseModel<I + 1>(index, r);
+  }
+  return PhongModel{};
+}
+
+const std::vector<std::string>& localModelNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    modelNames(v);
+    return v;
+  }();
+  return names;
+}
 
 // n(λ) or k(λ) given as a spectrum: tabulated at every nanometre of the visible range.
 std::vector<float> tabulate(const Spectrum& s, std::vector<float>& lambda) {
@@ -28,24 +67,23 @@ std::vector<float> tabulate(const Spectrum& s, std::vector<float>& lambda) {
 }
 
 void parseLocal(const ObjectReader& r, PartContext& ctx, Material& m) {
-  if (const auto* v = r.find("model")) m.model = static_cast<LocalModel>(readChoice(*v, r.path("model"), kModels));
+  const std::vector<std::string>& names = localModelNames();
+  size_t model = static_cast<size_t>(m.model.index());
+  if (const auto* v = r.find("model")) model = readChoice(*v, r.path("model"), names);
   if (const auto* v = r.find("ka")) parseTexturedCoefficient(*v, r.path("ka"), ctx, m.ka, m.kaTexture);
   if (const auto* v = r.find("kd")) parseTexturedCoefficient(*v, r.path("kd"), ctx, m.kd, m.kdTexture);
   if (const auto* v = r.find("ks")) m.ks = ctx.spectra.parse(*v, r.path("ks"), RgbSpectrumKind::Reflectance);
   if (const auto* v = r.find("m")) m.m = readPositive(*v, r.path("m"));
   if (const auto* v = r.find("emission")) m.emission = ctx.spectra.parse(*v, r.path("emission"), RgbSpectrumKind::Illuminant);
 
-  for (const char* k : {"distribution", "roughness"})
-    if (r.has(k) && m.model != LocalModel::Blinn)
-      failAt(r.path(k), fmt::format("'{}' belongs to the blinn (Torrance–Sparrow) model; this material's model is {}", k,
-                                    kModels[static_cast<size_t>(m.model)]),
+  // A key of another model is an error; the model's own keys are its parser's.
+  std::vector<ModelKey> keys;
+  modelKeys(keys);
+  for (const ModelKey& k : keys)
+    if (r.has(k.key) && k.model != model)
+      failAt(r.path(k.key), fmt::format("'{}' belongs to the {} model; this material's model is {}", k.key, k.title, names[model]),
              true);
-  if (const auto* v = r.find("distribution"))
-    m.distribution = static_cast<MicrofacetDistribution>(readChoice(*v, r.path("distribution"), kDistributions));
-  if (const auto* v = r.find("roughness")) m.roughness = readPositive(*v, r.path("roughness"));
-  if (m.distribution == MicrofacetDistribution::TrowbridgeReitz && m.roughness > 1.0f)
-    failAt(r.has("roughness") ? r.path("roughness") : r.pointer(),
-           fmt::format("the Trowbridge–Reitz eccentricity must lie in (0, 1], found {}", m.roughness));
+  m.model = parseModel(model, r);
 
   // The interface's index: "ior", or "n" with an optional "k".
   if (r.has("ior")) {
@@ -75,9 +113,9 @@ void parseLocal(const ObjectReader& r, PartContext& ctx, Material& m) {
   } else if (r.has("k")) {
     failAt(r.path("k"), "an extinction coefficient \"k\" needs its \"n\" (a conductor's index is n + ik)", true);
   }
-  if (m.model == LocalModel::Blinn && !m.hasIor)
-    failAt(r.pointer(), "the blinn model takes its Fresnel term F from the facet's index of refraction: add \"ior\" "
-                        "(e.g. 1.5, \"N-BK7\", \"gold\") or \"n\" (and \"k\" for a metal)");
+  if (!m.hasIor)
+    if (const char* why = std::visit([](const auto& t) { return std::decay_t<decltype(t)>::kIorRequired; }, m.model))
+      failAt(r.pointer(), why);
 }
 
 }  // namespace
@@ -102,10 +140,13 @@ Ior parseIorValue(const Json& j, const std::string& pointer) {
                               describeJson(j)));
 }
 
-MaterialKeyGroup localModelMaterialKeys() {
-  return {"local model",
-          {"model", "ka", "kd", "ks", "m", "emission", "distribution", "roughness", "ior", "n", "k"},
-          &parseLocal};
+MaterialKeyGroup reflectionMaterialKeys() {
+  std::vector<std::string> keys{"model", "ka", "kd", "ks", "m", "emission"};
+  std::vector<ModelKey> own;
+  modelKeys(own);
+  for (const ModelKey& k : own) keys.push_back(k.key);
+  for (const char* k : {"ior", "n", "k"}) keys.emplace_back(k);
+  return {"local model", keys, &parseLocal};
 }
 
 }  // namespace spectral

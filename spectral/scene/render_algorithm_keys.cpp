@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 
-#include "global_keys.h"
+#include "render_algorithm_keys.h"
 #include "json_locator.h"
 
 namespace spectral {
@@ -48,7 +48,7 @@ PixelFilterSpec filterSpec(const Json& j, const std::string& p) {
 
 }  // namespace
 
-void parseGlobalRenderKeys(const ObjectReader& r, RenderSettings& rs) {
+void parseAlgorithmRenderKeys(const ObjectReader& r, RenderSettings& rs) {
   if (const auto* v = r.find("algorithm")) rs.algorithm = static_cast<GlobalAlgorithm>(readChoice(*v, r.path("algorithm"), kAlgorithms));
   if (const auto* v = r.find("threshold")) {
     rs.threshold = readNonNegative(*v, r.path("threshold"));

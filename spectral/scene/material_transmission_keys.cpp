@@ -1,10 +1,10 @@
-// The global models' material keys (FORMAT.md, "Transmission and media"): kt, p, absorption,
+// The material keys of transmission (FORMAT.md, "Transmission and media"): kt, p, absorption,
 // filter / filter_r / filter_t, transparency, hall_transmission_coefficient. They fill
 // Material::optics (material_optics.h); the index of refraction is the local group's "ior".
 #include <fmt/format.h>
 
 #include "material_keys.h"
-#include "scene_parts.h"
+#include "part_parsers.h"
 
 namespace spectral {
 
@@ -53,7 +53,7 @@ void parseGlobal(const ObjectReader& r, PartContext& ctx, Material& m) {
 
 }  // namespace
 
-MaterialKeyGroup globalModelMaterialKeys() {
+MaterialKeyGroup transmissionMaterialKeys() {
   return {"transmission",
           {"kt", "p", "absorption", "filter", "filter_r", "filter_t", "transparency", "hall_transmission_coefficient"},
           &parseGlobal};

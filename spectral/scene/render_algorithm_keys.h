@@ -1,4 +1,4 @@
-// The render block's keys of the global models and antialiasing (FORMAT.md, "render"):
+// The render block's keys of the algorithm (local, Whitted, Hall) and of antialiasing (FORMAT.md, "render"):
 // algorithm, threshold, filter, dispersion. Internal to the scene layer (brings in json_reader.h).
 #pragma once
 #include "json_reader.h"
@@ -6,13 +6,13 @@
 
 namespace spectral {
 
-// The keys parseGlobalRenderKeys reads, for the render block's list of allowed keys.
-inline const std::vector<std::string>& globalRenderKeys() {
+// The keys parseAlgorithmRenderKeys reads, for the render block's list of allowed keys.
+inline const std::vector<std::string>& algorithmRenderKeys() {
   static const std::vector<std::string> k{"algorithm", "threshold", "filter", "dispersion"};
   return k;
 }
 
 // Reads those keys from the render block r into rs (JsonPathError on bad values).
-void parseGlobalRenderKeys(const ObjectReader& r, RenderSettings& rs);
+void parseAlgorithmRenderKeys(const ObjectReader& r, RenderSettings& rs);
 
 }  // namespace spectral

@@ -1,4 +1,4 @@
-// Area lights (MODELS.md, "Light source models": an emitting surface of exitance M(λ),
+// Area lights (spectral/models/README.md, "Area lights": an emitting surface of exitance M(λ),
 // integrated over the surface), for soft shadows. The emitter is Lambertian: radiance
 // L_e(λ) = M(λ)/π in every direction of its front side. A patch ΔA of it around Q, seen from P
 // at distance r, gives the point-light incidence
@@ -19,8 +19,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "../scene/scene.h"
-
 namespace spectral {
 
 struct AreaLightGrid {
@@ -35,13 +33,10 @@ inline AreaLightGrid areaLightGrid(int samples) {
   return g;
 }
 
-inline Imath::V3f areaLightNormal(const Light& l) {
-  if (l.areaShape == AreaLightShape::Quad) return l.edge1.cross(l.edge2).normalized();
-  return l.direction.normalized();
-}
-inline float areaLightArea(const Light& l) {
-  if (l.areaShape == AreaLightShape::Quad) return l.edge1.cross(l.edge2).length();
-  return std::numbers::pi_v<float> * l.radius * l.radius;
+// The position (s, t) ∈ [0, 1)² of stratum k (0 ≤ k < g.count()), jittered by (u0, u1) ∈ [0, 1)².
+inline void areaLightStratum(const AreaLightGrid& g, int k, float u0, float u1, float& s, float& t) {
+  s = (static_cast<float>(k % g.cols) + u0) / static_cast<float>(g.cols);
+  t = (static_cast<float>(k / g.cols) + u1) / static_cast<float>(g.rows);
 }
 
 // Two unit vectors spanning the plane perpendicular to the unit vector n.
@@ -71,33 +66,10 @@ inline void concentricDisc(float s, float t, float& x, float& y) {
   y = r * std::sin(phi);
 }
 
-// Point k of the grid (0 ≤ k < grid.count()), jittered by (u0, u1) ∈ [0, 1)² inside its stratum.
-inline Imath::V3f areaLightPoint(const Light& l, const AreaLightGrid& g, int k, float u0, float u1) {
-  const float s = (static_cast<float>(k % g.cols) + u0) / static_cast<float>(g.cols);
-  const float t = (static_cast<float>(k / g.cols) + u1) / static_cast<float>(g.rows);
-  if (l.areaShape == AreaLightShape::Quad) return l.corner + s * l.edge1 + t * l.edge2;
-  Imath::V3f t1, t2;
-  orthonormalBasis(areaLightNormal(l), t1, t2);
-  float x = 0.0f, y = 0.0f;
-  concentricDisc(s, t, x, y);
-  return l.position + l.radius * (x * t1 + y * t2);
-}
-
-// Whether any of the light can reach a point P whose surface has the unit normal N (on the side
-// light may arrive from): false when P lies behind a one-sided emitter's plane, or the whole
-// emitter lies on or below P's tangent plane.
-inline bool areaLightCanReach(const Light& l, const Imath::V3f& P, const Imath::V3f& N) {
-  const Imath::V3f n = areaLightNormal(l);
-  const Imath::V3f c = l.areaShape == AreaLightShape::Quad ? l.corner : l.position;
-  if (!l.twoSided && !((P - c).dot(n) > 0.0f)) return false;
-  if (l.areaShape == AreaLightShape::Quad) {
-    const Imath::V3f q[4] = {l.corner, l.corner + l.edge1, l.corner + l.edge1 + l.edge2, l.corner + l.edge2};
-    for (const auto& v : q)
-      if ((v - P).dot(N) > 0.0f) return true;
-    return false;
-  }
-  const float cn = std::clamp(n.dot(N), -1.0f, 1.0f);
-  return (l.position - P).dot(N) + l.radius * std::sqrt(std::max(0.0f, 1.0f - cn * cn)) > 0.0f;
+// The factor a patch ΔA of a Lambertian emitter brings to a point at squared distance r2 whose
+// direction makes the angle θ_Q with the emitter's normal: cos θ_Q·ΔA/(π·r²), 0 behind it.
+inline float lambertianPatchFactor(float cosThetaQ, float patchArea, float r2) {
+  return cosThetaQ > 0.0f ? cosThetaQ * patchArea / (std::numbers::pi_v<float> * r2) : 0.0f;
 }
 
 }  // namespace spectral

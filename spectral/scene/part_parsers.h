@@ -1,6 +1,6 @@
-// The parts of the scene file that the local models (issue 3) added, parsed outside the
-// loader's Builder so that each concept keeps its own file (internal to the scene layer: brings
-// in nlohmann/json.hpp through json_reader.h). Every error is a JsonPathError.
+// The parsers of the scene file's parts (lights, materials, textures, fog, indices of
+// refraction), each in its own file outside the loader's Builder (internal to the scene layer:
+// brings in nlohmann/json.hpp through json_reader.h). Every error is a JsonPathError.
 #pragma once
 #include <string>
 #include <vector>

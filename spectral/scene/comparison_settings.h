@@ -1,0 +1,20 @@
+// The scene file's "compare" block (refscenes/README.md): what the compare tool holds this
+// scene's render to against its reference renderer, and how both are rendered for it. Parsed and
+// validated with the rest of the scene file (positions in errors); the compare tool only reads it.
+#pragma once
+#include <optional>
+#include <string>
+
+namespace spectral {
+
+struct ComparisonSettings {
+  // Agreement limits on the per-pixel CIEDE2000 (mean, 99th percentile, maximum), on the
+  // fraction of pixels over the report's threshold, and lower limits on SSIM and PSNR (dB).
+  std::optional<double> maxMeanDeltaE, maxP99DeltaE, maxMaxDeltaE, maxFractionOver, minSsim, minPsnr;
+  std::string reason;         // why these limits
+  int spp = 0;                // samples per pixel of both renders; 0: the scene's render.spp
+  int block = 1;              // compare the means of block × block pixels (1–64)
+  std::optional<bool> jitter;  // jittered sub-pixel samples in both; unset: the tool's choice
+};
+
+}  // namespace spectral
