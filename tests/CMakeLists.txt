@@ -13,8 +13,7 @@ foreach(_d ${_dirs})
         target_link_libraries(test_${_name} PRIVATE compare_lib)
       endif()
       target_compile_definitions(test_${_name} PRIVATE
-        SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPECTRAL_BINARY_DIR="${PROJECT_BINARY_DIR}"
-        SPECTRAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+        SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPECTRAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
       gtest_discover_tests(test_${_name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
     endif()
   endif()

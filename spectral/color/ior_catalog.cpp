@@ -36,7 +36,7 @@ const std::vector<SellmeierMaterial>& sellmeierMaterials() {
        "refractiveindex.info database data-nk/main/H2O/Daimon-20.0C.yml"},
       // F. Peter, Z. Phys. 15, 358-368 (1923), formula 1 of refractiveindex.info data-nk/main/C/Peter.yml:
       // n² − 1 = 0.3306 λ²/(λ² − 0.1750²) + 4.3356 λ²/(λ² − 0.1060²), 226–760 nm. The published n_d here
-      // is the lecture's table value 2.417 (seed lecture, MODELS.md); no V_d is published with the fit.
+      // is the lecture's table value 2.417 (its table of indices); no V_d is published with the fit.
       {"diamond", "",
        {0.3306, 4.3356, 0.0, 0.0}, {0.1750 * 0.1750, 0.1060 * 0.1060, 0.0, 0.0}, 2, 0.226, 0.760, 2.417, 0.0,
        "F. Peter, Z. Phys. 15, 358-368 (1923), via refractiveindex.info database data-nk/main/C/Peter.yml"},

@@ -1,4 +1,4 @@
-// Ambient light (MODELS.md, "Basic models"): L_ambient(λ) = k_a(λ)·E_a(λ), k_a in 0..1.
+// Ambient light (spectral/models/README.md, "Ambient reflection"): L_ambient(λ) = k_a(λ)·E_a(λ), k_a in 0..1.
 // E_a is the ambient illuminance every direction brings; the model has no geometry.
 #pragma once
 #include "../core/sampled_spectrum.h"

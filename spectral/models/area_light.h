@@ -1,4 +1,4 @@
-// Area lights (MODELS.md, "Light source models": an emitting surface of exitance M(λ),
+// Area lights (spectral/models/README.md, "Area lights": an emitting surface of exitance M(λ),
 // integrated over the surface), for soft shadows. The emitter is Lambertian: radiance
 // L_e(λ) = M(λ)/π in every direction of its front side. A patch ΔA of it around Q, seen from P
 // at distance r, gives the point-light incidence

@@ -1,6 +1,7 @@
-// Absorption in a medium, Beer–Lambert (MODELS.md, "Basic models"): I = I_0·e^(−a(λ)·l), a ≥ 0
-// per unit length, l the path length in the medium; and Hall's filter factor F(λ)^d of a
-// filter transmittance F per unit length over a distance d (MODELS.md, "Global models").
+// Absorption in a medium (spectral/models/README.md, "Beer–Lambert absorption"):
+// I = I_0·e^(−a(λ)·l), a ≥ 0 per unit length, l the path length in the medium; and Hall's
+// filter factor F(λ)^d of a filter transmittance F per unit length over a distance d
+// (spectral/models/README.md, "Hall").
 // Both are evaluated per sampled wavelength. A segment that never ends (l = ∞, a ray leaving
 // through an open medium) keeps nothing where a > 0 (F < 1) and everything where a = 0 (F = 1):
 // 0·∞ is taken as 0, never NaN.

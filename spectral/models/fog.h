@@ -1,4 +1,4 @@
-// Fog / depth cueing (MODELS.md, "Basic models"):
+// Fog / depth cueing (spectral/models/README.md, "Fog"):
 //   I = k·I_o + (1 − k)·I_N,
 // I_o the object's colour, I_N(λ) the fog colour, and the weight k falling from k_max to k_min as
 // the distance l from the viewer grows from the near to the far distance. The law between them

@@ -1,5 +1,5 @@
-// Fresnel reflectance R_f(θ, λ) of a smooth interface, and T_f = 1 − R_f (MODELS.md, Hall and
-// the Torrance–Sparrow F term). Unpolarised light: R = (R_s + R_p)/2.
+// Fresnel reflectance R_f(θ, λ) of a smooth interface, and T_f = 1 − R_f
+// (spectral/models/README.md, "Fresnel reflectance"). Unpolarised light: R = (R_s + R_p)/2.
 //
 // cosI is cos θ of the angle of incidence measured in the incident medium (index n1), in [0, 1]
 // (its absolute value is used). Scalar versions, and SampledSpectrum<N> versions that evaluate

@@ -1,4 +1,4 @@
-// Goniometric light (MODELS.md, "Light source models"): a point light whose intensity depends on
+// Goniometric light (spectral/models/README.md, "Goniometric light"): a point light whose intensity depends on
 // the direction, I_Lq(λ, γ, C) = T(γ, C)·I_Lq(λ), T a type C table (IES LM-63 data or an inline
 // table, spectral/core/goniometric_table.h): γ the angle from the light's axis, C the angle
 // around it from the reference half-plane. T is interpolated bilinearly in (γ, C); directions

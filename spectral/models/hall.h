@@ -1,4 +1,4 @@
-// Hall's global model (MODELS.md, "Global models"; Hall & Greenberg 1983):
+// Hall's global model (spectral/models/README.md, "Hall"; Hall & Greenberg 1983):
 //   L = L_ambient + Σ_j f(r_j)·{L_diffus,j + L_rspek,j + L_trans,j} + L_reflekt + L_trans,
 //   L_diffus,j = max(k_d·(N·L_j)·I_Lq,j, 0)
 //   L_rspek,j  = k_s·(H_j·N)^m·R_f(θ,λ)·I_Lq,j          (cos θ = N·L_j, the light's incidence)

@@ -1,4 +1,4 @@
-// What a point light brings to a point P (MODELS.md, "Light source models"): the direction L
+// What a point light brings to a point P (spectral/models/README.md, "Light sources"): the direction L
 // towards the light, the distance r to it, and the geometric factor that scales I_Lq(λ) there:
 //   isotropic point: f(r);  directional: f(∞) = 1;  spot: f(r)·cos^c_s(δ) for δ < α, else 0;
 //   goniometric: f(r)·T(γ, C).

@@ -1,4 +1,4 @@
-// What reaches a point P from light j (MODELS.md, "Light source models"): the one interface every
+// What reaches a point P from light j (spectral/models/README.md, "Light sources"): the one interface every
 // integrator (ray tracer, raster, radiosity) uses for every light type.
 //
 // A light gives lightSampleCount() samples per shading point: 1 for point-like lights, the

@@ -1,4 +1,4 @@
-// The local illumination models per material (MODELS.md, "Local models (n light sources)"):
+// The local illumination models per material (spectral/models/README.md, "Local models"):
 //   L = L_ambient + Σ_j f(r_j)·{L_diffus,j + L_rspek,j}
 // (OpenGL: C = C_e + C_a + Σ_j f(r_j)·s(a_j)·{C_La,j + C_Ld,j + C_Ls,j}).
 // This file gives, per model, the terms the callers combine: the constant part, the bracket for

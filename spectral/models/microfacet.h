@@ -1,5 +1,6 @@
 // The microfacet terms of the Torrance–Sparrow model in Blinn's form (Blinn, "Models of Light
-// Reflection for Computer Synthesized Pictures", SIGGRAPH 1977), MODELS.md "Local models / Blinn".
+// Reflection for Computer Synthesized Pictures", SIGGRAPH 1977); spectral/models/README.md,
+// "Torrance–Sparrow highlight".
 //
 // D, the distribution of facet normals, as a function of cos α = N·H (α the angle between the
 // surface normal and the facet normal H that mirrors L into A) and a roughness m. Blinn scales

@@ -1,4 +1,4 @@
-// The OpenGL fixed-function lighting model (MODELS.md, "Local models"), exactly as written there:
+// The OpenGL fixed-function lighting model (spectral/models/README.md, "OpenGL fixed function"):
 //   C = C_e + C_a + Σ_j f(r_j)·s(a_j)·{C_La,j + C_Ld,j + C_Ls,j}
 //   C_e  = emission,  C_a = k_a·C_amb (global ambient light),
 //   C_La,j = k_a·C_Lamb,j,

@@ -1,5 +1,6 @@
-// Refraction, Snell 1621 (MODELS.md, "Basic models"): n1·sin η = n2·sin ψ, η the angle of
-// incidence, ψ the angle of the transmitted ray, with n = n(λ) per wavelength (dispersion).
+// Refraction, Snell 1621 (spectral/models/README.md, "Refraction and total internal reflection"):
+// n1·sin η = n2·sin ψ, η the angle of incidence, ψ the angle of the transmitted ray, with
+// n = n(λ) per wavelength (dispersion).
 //
 // Conventions as in shading_context.h: directions point away from the surface point; `wi` is on
 // the side the unit normal `n` points to (n·wi > 0, flip n first when the ray hits the back); the

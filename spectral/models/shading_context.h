@@ -1,4 +1,4 @@
-// The vectors of MODELS.md ("Vectors at a surface point P") at one shading point: N, A, R, and
+// The vectors of spectral/models/README.md ("Vectors at a surface point") at one shading point: N, A, R, and
 // per light L and H. Every local model takes its cosines from here, so the raster and radiosity
 // paths build the same context and get the same answer as the ray tracer.
 #pragma once

@@ -1,4 +1,4 @@
-// The spot light's law (MODELS.md, "Light source models"):
+// The spot light's law (spectral/models/README.md, "Spot light"):
 //   I_Lq(λ, δ) = cos^c_s(δ)·I_Lq(λ) for δ < α, else 0,
 // δ the angle between the spot's main direction L_s and the ray from the light to P, α the cone
 // angle, c_s the concentration exponent. The OpenGL model's spot factor s = max(−L·L_s, 0)^k

@@ -1,5 +1,5 @@
-// Specular reflection of the Blinn local model, Torrance–Sparrow microfacets (MODELS.md,
-// "Local models / Blinn"):
+// Specular reflection of the Blinn local model, Torrance–Sparrow microfacets
+// (spectral/models/README.md, "Torrance–Sparrow highlight"):
 //   L_rspek(λ) = k_s(λ)·D·G·F(θ, λ)/(N·A)·I_Lq(λ),
 // D and G from microfacet.h, F the unpolarised Fresnel reflectance of the facet (fresnel.h) at
 // the angle θ between L and H (cos θ = L·H = A·H), spectral through n(λ) of a dielectric or

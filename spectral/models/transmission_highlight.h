@@ -1,13 +1,13 @@
 // Highlights of light that passes through a transparent surface towards the viewer.
 //
-// Specular transmission (MODELS.md, "Basic models"): L_tspek(λ) = k_t(λ)·cos^p(φ)·I_Lq(λ),
-// cos φ = T·V, p > 0. T is the transmitted (refracted) direction of the viewing vector A; V the
-// helper vector of the lecture, the direction in which light must leave the surface point on the
-// far side to reach the viewer ideally. Here V is the unit vector from the point towards the
-// light on the far side (V = L): the highlight is brightest, cos φ = 1, when the light lies
-// exactly along T. Negative cos φ gives 0.
+// Specular transmission (spectral/models/README.md, "Transmission highlight"):
+// L_tspek(λ) = k_t(λ)·cos^p(φ)·I_Lq(λ), cos φ = T·V, p > 0. T is the transmitted (refracted)
+// direction of the viewing vector A; V the helper vector of the lecture, the direction in which
+// light must leave the surface point on the far side to reach the viewer ideally. Here V is the
+// unit vector from the point towards the light on the far side (V = L): the highlight is
+// brightest, cos φ = 1, when the light lies exactly along T. Negative cos φ gives 0.
 //
-// Hall's transmitted highlight (MODELS.md, "Global models"): L_trans,j = k·(H'·N)^m·T_f(θ,λ)·I_Lq,j
+// Hall's transmitted highlight (spectral/models/README.md, "Hall"): L_trans,j = k·(H'·N)^m·T_f(θ,λ)·I_Lq,j
 // with the generalised half vector H' ∝ −(n1·L + n2·A), n1 the index of the medium the light is in
 // (the far side), n2 the viewer's. At perfect refraction (the light seen exactly through the
 // interface, Snell's law about N) n1·L + n2·A is parallel to N, so |H'·N| = 1 there; the sign of

@@ -1,5 +1,5 @@
-// Transparency without refraction (MODELS.md, "Local models"), I_1 the near surface's own
-// radiance, I_2 what lies behind it along the same ray:
+// Transparency without refraction (spectral/models/README.md, same section), I_1 the near
+// surface's own radiance, I_2 what lies behind it along the same ray:
 //   interpolated  I = (1 − k_t)·I_1 + k_t·I_2        (k_t a scalar, 0..1)
 //   screen door   I ∈ {I_1, I_2}: the pixel shows I_2 where its mask value is below k_t, so that
 //                 a fraction k_t of the pixels shows what is behind

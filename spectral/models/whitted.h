@@ -1,4 +1,4 @@
-// Whitted's global model (MODELS.md, "Global models"; Whitted 1980):
+// Whitted's global model (spectral/models/README.md, "Whitted"; Whitted 1980):
 //   L = L_ambient + Σ_j f(r_j)·{L_diffus,j + L_rspek,j} + k_s·L_reflekt + k_t·L_trans,
 //   L_diffus,j = k_d·(N·L_j)·I_Lq,j for N·L_j > 0,  L_rspek,j = k_s·(H_j·N)^m·I_Lq,j,
 // L_reflekt and L_trans the radiance arriving along R and T (traced recursively by the

@@ -1,4 +1,4 @@
-// Hall's global model on the ray tree (MODELS.md, "Global models"; models/hall.h): at each hit
+// Hall's global model on the ray tree (spectral/models/README.md, "Hall"; models/hall.h): at each hit
 //   L = L_e + k_a·E_a + Σ_j V_j·f(r_j)·{L_diffus,j + L_rspek,j + L_trans,j} + L_reflekt + L_trans
 // with R_f and T_f = 1 − R_f from n(λ) on both sides of the interface (fresnel.h, conductors
 // with n + ik), the filter factors F_r^d_r and F_t^d_t of the medium each secondary ray runs

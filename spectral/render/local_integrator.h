@@ -1,4 +1,4 @@
-// Direct lighting with the local models (MODELS.md, "Local models"): at the first hit,
+// Direct lighting with the local models (spectral/models/README.md, "Local models"): at the first hit,
 //   L = L_e + k_a·E_a + Σ_j Σ_samples V·factor·{L_diffus,j + L_rspek,j}  (+ OpenGL's C_La,j),
 // E_a the sum of the ambient lights, V ∈ {0, 1} the shadow ray's verdict (a point in shadow
 // keeps its ambient and emitted light), factor the light sample's f(r)·s (light_sources.h).

@@ -1,6 +1,6 @@
 // The local algorithm for scenes with transmitting materials (k_t ≠ 0): each hit is shaded with
 // its material's local model (local_integrator.h), plus for a transmitting surface the specular
-// transmission highlight of every light beyond it (MODELS.md, "Basic models"):
+// transmission highlight of every light beyond it (spectral/models/README.md, "Transmission highlight"):
 //   L_tspek,j = k_t(λ)·cos^p(φ_j)·I_Lq,j,  cos φ_j = T(λ)·V_j,
 // T the refracted viewing direction at each wavelength (n(λ) on both sides, no highlight on total
 // reflection), V_j = L_j the direction towards the light on the far side (its shadow ray leaves

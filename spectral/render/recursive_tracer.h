@@ -1,4 +1,4 @@
-// The ray tree of the global models (MODELS.md, "Global models"): what Whitted's and Hall's
+// The ray tree of the global models (spectral/models/README.md, "The ray tree"): what Whitted's and Hall's
 // integrators share. Each hit's shading is the subclass's (whitted_integrator.h,
 // hall_integrator.h, local_transparency_integrator.h); this class owns the tree: media, Beer's
 // absorption along every segment, refraction with n(λ), dispersion, depth and adaptive

@@ -1,4 +1,4 @@
-// Whitted's global model on the ray tree (MODELS.md, "Global models"; models/whitted.h): at each
+// Whitted's global model on the ray tree (spectral/models/README.md, "Whitted"; models/whitted.h): at each
 // hit
 //   L = L_e + k_a·E_a + Σ_j V_j·f(r_j)·{k_d·(N·L_j) + k_s·(H_j·N)^m}·I_Lq,j
 //       + k_s·L_reflekt + k_t·L_trans,

@@ -5,7 +5,7 @@
 
 namespace spectral {
 
-// The algorithm of the ray-traced path (MODELS.md, "Local models" and "Global models").
+// The algorithm of the ray-traced path (spectral/models/README.md, "Local models" and "Global models").
 enum class GlobalAlgorithm { Local, Whitted, Hall };
 
 inline const char* globalAlgorithmName(GlobalAlgorithm a) {

@@ -1,5 +1,5 @@
 // A material's transmission and interior medium: what the global models (Whitted, Hall) and the
-// transparency models read (MODELS.md, "Basic models", "Local models", "Global models"). Parsed by
+// transparency models read (spectral/models/README.md, "Transparency", "Global models"). Parsed by
 // the "transmission" key group (material_global_keys.cpp, FORMAT.md "Transmission and media").
 // The interface's index n(λ) is Material::ior (parsed with the local keys: the Fresnel term of
 // `blinn` and the refraction of the global models use the same index).
@@ -8,7 +8,7 @@
 
 namespace spectral {
 
-// Transparency without refraction (MODELS.md, "Local models"): I_1 the near surface, I_2 what
+// Transparency without refraction (spectral/models/README.md, same section): I_1 the near surface, I_2 what
 // lies behind it along the same ray.
 enum class TransparencyMode {
   None,          // no such compositing: a transmitting material refracts (global models)
@@ -18,7 +18,7 @@ enum class TransparencyMode {
 };
 
 // Which coefficient multiplies Hall's transmitted terms L_trans,j and L_trans: the lecture (and
-// MODELS.md) write k_s, Hall's paper (Hall & Greenberg 1983) writes k_t.
+// spectral/models/README.md, "Hall") write k_s, Hall's paper (Hall & Greenberg 1983) writes k_t.
 enum class HallTransmissionCoefficient { Ks, Kt };
 
 struct MaterialOptics {

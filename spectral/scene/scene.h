@@ -29,7 +29,7 @@ struct Camera {
   int width = 320, height = 240;
 };
 
-// Local illumination model of a material (MODELS.md, "Local models").
+// Local illumination model of a material (spectral/models/README.md, "Local models").
 enum class LocalModel { Lambert, Phong, BlinnPhong, Blinn, OpenGL };
 
 // The microfacet distribution D of the `blinn` (Torrance–Sparrow) model: Blinn's choices
@@ -148,7 +148,7 @@ struct RenderSettings {
   DispersionMode dispersion = DispersionMode::Split;    // "split" | "hero" at dispersive refractions
 };
 
-// Fog / depth cueing (MODELS.md, "Basic models"): I = k·I_o + (1 − k)·I_N, k = k_max up to
+// Fog / depth cueing (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N, k = k_max up to
 // the near distance, k_min from the far distance on, linear in between (OpenGL's GL_LINEAR).
 struct Fog {
   Spectrum color = Spectrum::constant(0.0f);  // I_N(λ)

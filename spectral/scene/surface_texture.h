@@ -1,4 +1,4 @@
-// A material coefficient that varies over a surface (MODELS.md, "Surfaces"): an image texture
+// A material coefficient that varies over a surface (spectral/models/README.md, "Surface textures"): an image texture
 // whose RGB texels are lifted once, at load, to smooth reflectance spectra (the sigmoid
 // polynomials of spectral/color/rgb_to_spectrum.h), or a procedural checker of two spectra.
 // Both are addressed by the surface's (u, v) coordinates (spectral/render/surface_uv.h); the

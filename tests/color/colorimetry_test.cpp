@@ -43,7 +43,7 @@ TEST(Colorimetry, ConstantEmissionGivesYOneAndNearlyEqualEnergyWhite) {
   }
 }
 
-// The white points the brief and CIE 015 state: D65 (0.31270, 0.32900) and A (0.44758, 0.40745)
+// The white points CIE 015 states: D65 (0.31270, 0.32900) and A (0.44758, 0.40745)
 // for the 1931 observer, each within 2e-5 (the requirement).
 TEST(Colorimetry, WhitePointsOfD65AndA) {
   const Chromaticity d65 = xyOf(whiteXyz(illuminant("D65")));

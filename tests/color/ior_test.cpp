@@ -24,7 +24,7 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
   std::string line;
   while (std::getline(f, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();  // the shared CSV has CRLF line ends
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // the coefficients CSV has CRLF line ends
     if (line.empty()) continue;
     std::vector<std::string> cells;
     std::string cell;
@@ -62,7 +62,7 @@ double csvNumber(const std::string& s) { return s.empty() ? 0.0 : std::stod(s); 
 }  // namespace
 
 // SCHOTT's catalogue lists N-BK7 with n_d = 1.5168 and V_d = 64.17 (data sheet, also in the
-// shared CSV). The brief's tolerances: ±1e-4 on n_d (the catalogue's last digit), ±0.05 on V_d.
+// project's CSV). Tolerances: ±1e-4 on n_d (the catalogue's last digit), ±0.05 on V_d.
 TEST(Ior, NBK7IndexAndAbbeNumber) {
   const Ior bk7 = namedIor("N-BK7");
   EXPECT_NEAR(bk7.n(587.56), 1.5168, 1e-4);
@@ -96,7 +96,7 @@ TEST(Ior, FusedSilicaAndWaterAgainstPublished) {
   EXPECT_NEAR(abbeNumber(namedIor("Water")), 55.76, 0.005);
 }
 
-// Every published n_d / V_d in the shared CSV, read from the project's copy of the file.
+// Every published n_d / V_d in spectral/data/sellmeier_coefficients.csv.
 TEST(Ior, EveryCsvMaterialMatchesItsPublishedNdAndVd) {
   const auto rows = readCsv(kDataDir + "sellmeier_coefficients.csv");
   ASSERT_GE(rows.size(), 5u);
@@ -117,7 +117,7 @@ TEST(Ior, EveryCsvMaterialMatchesItsPublishedNdAndVd) {
 }
 
 // The embedded coefficients are exactly those of spectral/data/sellmeier_coefficients.csv (and
-// that file is the copy of the shared one, keeping its source column).
+// that file names the source of every row in its source column).
 TEST(Ior, EmbeddedCoefficientsEqualTheCsv) {
   const auto rows = readCsv(kDataDir + "sellmeier_coefficients.csv");
   ASSERT_GE(rows.size(), 2u);

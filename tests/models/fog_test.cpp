@@ -1,4 +1,4 @@
-// Fog / depth cueing (MODELS.md, "Basic models"): I = k·I_o + (1 − k)·I_N with k falling
+// Fog / depth cueing (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N with k falling
 // linearly from k_max (at the near distance and closer) to k_min (at the far distance and
 // beyond): checked at near, middle and far distances, and outside them.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// The OpenGL fixed-function model (MODELS.md, "Local models") against the equation evaluated by
-// hand: emission, global ambient, and two lights (a spot light with attenuation and a
+// The OpenGL fixed-function model (spectral/models/README.md, "OpenGL fixed function") against
+// the equation evaluated by hand: emission, global ambient, and two lights (a spot light with attenuation and a
 // directional light) with their own ambient, diffuse and specular colours.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The spot light's law (MODELS.md, "Light source models"): cos^c_s(δ)·I for δ < α, 0 outside,
+// The spot light's law (spectral/models/README.md, "Spot light"): cos^c_s(δ)·I for δ < α, 0 outside,
 // with f(r) on top; through the light interface and through a render of a plane.
 #include <gtest/gtest.h>
 

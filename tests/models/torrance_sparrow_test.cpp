@@ -1,5 +1,5 @@
 // The blinn (Torrance–Sparrow) model against a direct evaluation of k_s·D·G·F/(N·A)·I written
-// out here from the formulas of Blinn 1977 (MODELS.md, "Local models / Blinn"), for the three
+// out here from the formulas of Blinn 1977 (spectral/models/README.md, "Torrance–Sparrow highlight"), for the three
 // distributions, dielectric and conductor Fresnel terms, over a grid of light and view
 // directions. The reference Fresnel terms use other forms than the library: the angle form of
 // the dielectric equations (Hecht, Optics, §4.6) and complex arithmetic for conductors.

@@ -1,7 +1,7 @@
 // Whitted and Hall on a two-sphere scene (a glass sphere with absorption and filters, an opaque
 // sphere, a floor; a point light in front, one behind the glass, a directional light, ambient
-// light) against a slow, plainly written evaluation of the same equations (MODELS.md, "Global
-// models") for a few rays: per wavelength, in double precision, with its own ray–sphere and
+// light) against a slow, plainly written evaluation of the same equations (spectral/models/README.md,
+// "Whitted", "Hall") for a few rays: per wavelength, in double precision, with its own ray–sphere and
 // ray–plane intersection, shadow tests, Fresnel formula, Snell refraction, Beer factor, filter
 // factor and H' — no code of the integrators.
 //

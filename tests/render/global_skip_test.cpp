@@ -122,8 +122,8 @@ TEST(GlobalSkips, DepthZeroTracesNoSecondaryRays) {
 }
 
 TEST(GlobalSkips, FogBlendsTheCameraRayOfTheGlobalModels) {
-  // Fog (MODELS.md): I = k·I_o + (1 − k)·I_N by the distance to the first hit. Whitted with fog
-  // against Whitted without it, blended here by the formula.
+  // Fog (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N by the distance to the first
+  // hit. Whitted with fog against Whitted without it, blended here by the formula.
   Scene plain = mirrors(GlobalAlgorithm::Whitted, true), foggy = plain;
   Fog f;
   f.color = Spectrum::table({360, 830}, {0.2f, 0.6f});

@@ -1,4 +1,5 @@
-// Lambert plus f(r) on a plane, per pixel (MODELS.md, "Basic models" and "Local models"):
+// Lambert plus f(r) on a plane, per pixel (spectral/models/README.md, "Diffuse reflection
+// (Lambert)", "Distance attenuation"):
 //   L(λ) = k_a(λ)·E_a(λ) + f(r)·k_d(λ)·cos θ·I_Lq(λ),  f(r) = 1/(c0·r² + c1·r + c2),
 // evaluated here in double precision from the pixel's hit point, against the integrator's
 // radiance for every pixel and every sampled wavelength. Spectral light and reflectance, so a

@@ -1,4 +1,4 @@
-// The local models layer against hand-evaluated formulas of MODELS.md.
+// The local models layer against hand-evaluated formulas of spectral/models/README.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

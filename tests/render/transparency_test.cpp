@@ -1,4 +1,4 @@
-// Transparency without refraction against its formulas (MODELS.md, "Local models"):
+// Transparency without refraction against its formulas (spectral/models/README.md, "Transparency without refraction"):
 //   interpolated I = (1 − k_t)·I_1 + k_t·I_2,  filtered I(λ) = I_1(λ) + k_t(λ)·I_2(λ),
 //   screen door: each pixel shows I_1 or I_2, a fraction k_t of them I_2.
 // A lit Lambert quad (the near surface) in front of an emitter (what lies behind). I_1 is the
