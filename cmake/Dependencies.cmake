@@ -12,6 +12,8 @@ find_package(OpenImageIO REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# kainjow mustache, header only (libkainjow-mustache-dev): the HTML report templates.
+find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 
 # Bug 1: OpenColorIO's config lives in /usr/share/cmake and computes an empty prefix,
 # so its imported target points at /include and /lib. Build our own target from pkg-config.

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/text_files.h"
 #include "compare/lib/pov_translate.h"
 #include "compare/lib/scene_compare.h"
 #include "spectral/scene/scene_loader.h"

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/text_files.h"
 #include "compare/lib/image_metrics.h"
 
 namespace spectral::compare::cli {

@@ -3,20 +3,21 @@
 //
 // Pages embed everything (PNG images as data: URIs, the linear pixel values as base64 Float32
 // arrays, CSS and JS inline) and read nothing at view time, so they work offline and can be mailed.
-// The HTML/CSS/JS templates are read at run time from reports/templates/ in the source tree.
-// Every string that comes from outside (scene names, settings, notes, renderer messages) is
-// HTML-escaped here; callers pass plain text.
+// The pages are mustache templates read at run time from reports/templates/ in the source tree
+// (report_template.h), filled from a JSON view built here: this file holds data, the templates
+// hold the markup. Every string that comes from outside (scene names, settings, notes, renderer
+// messages) is HTML-escaped by the template engine; callers pass plain text.
 #pragma once
 #include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "fidelity.h"
 #include "image_metrics.h"
+#include "report_template.h"  // escapeHtml, templatesDir
 
 namespace spectral::compare {
 
@@ -91,19 +92,5 @@ struct SceneReport {
 SceneReport writeSceneReport(const std::filesystem::path& dir, const std::string& stem, const ReportPage& page,
                              const RgbImage& test, const RgbImage& reference, const CompareOptions& compare,
                              const Agreement& agreement, const ReportOptions& options = {});
-
-// Writes a file whole or not at all (a temporary beside it, then a rename). Creates parent folders.
-// Throws std::runtime_error naming the file.
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
-// The same for several files: all are written to temporaries first and renamed only when every
-// one was written, so a failure leaves none of them.
-void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
-
-// & < > " ' become entities; invalid UTF-8 becomes U+FFFD; other control characters except tab
-// and newline are dropped.
-std::string escapeHtml(std::string_view text);
-
-// The folder the templates are read from.
-std::filesystem::path templatesDir();
 
 }  // namespace spectral::compare

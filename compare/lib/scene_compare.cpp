@@ -10,6 +10,7 @@
 #include "block_mean.h"
 #include "pov_translate.h"
 #include "process.h"
+#include "text_files.h"
 #include "spectral/io/color_pipeline.h"
 #include "spectral/render/renderer.h"
 #include "spectral/scene/scene_loader.h"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/text_files.h"
 
 namespace {
 

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/text_files.h"
 
 namespace {
 
