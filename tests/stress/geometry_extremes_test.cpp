@@ -50,6 +50,38 @@ TEST(StressGeometry, LightsOnTheSurfaceRGoesToZero) {
   sweep("light on surface", everyModel("\"kt\": 0.5, \"ior\": 1.5"), p);
 }
 
+TEST(StressGeometry, CameraRayHitsTheLightPositionExactly) {
+  // The centre pixel's centre ray (odd resolution, pixel centres) of a camera looking straight
+  // down meets the floor exactly at the origin, where the point, spot and goniometric lights sit:
+  // r = 0 there, so the light direction has zero length and f(r) = 1/r² is infinite.
+  SceneParts p;
+  p.camera = "{\"position\": [0, 1, 0], \"look_at\": [0, 0, 0], \"up\": [0, 0, 1], \"fov\": 40,"
+             " \"resolution\": [15, 11]}";
+  p.objects = "[{\"type\": \"plane\", \"point\": [0, 0, 0], \"normal\": [0, 1, 0], \"material\": \"m\"}]";
+  for (const char* light :
+       {"{\"type\": \"point\", \"position\": [0, 0, 0], \"I\": 1, \"attenuation\": [1, 0, 0]}",
+        "{\"type\": \"point\", \"position\": [0, 0, 0], \"I\": 1}",
+        "{\"type\": \"spot\", \"position\": [0, 0, 0], \"direction\": [0, -1, 0], \"I\": 1, \"angle\": 90,"
+        " \"attenuation\": [1, 0, 0]}",
+        "{\"type\": \"goniometric\", \"position\": [0, 0, 0], \"attenuation\": [1, 0, 0],"
+        " \"table\": {\"vertical\": [0, 90, 180], \"horizontal\": [0], \"values\": [[2, 1, 0]]}}"}) {
+    p.lights = std::string("[") + light + "]";
+    sweep(std::string("light at the hit point ") + light, everyModel("\"kt\": 0.5, \"ior\": 1.5"), p,
+          spectral::PixelSampling::Center);
+  }
+}
+
+TEST(StressGeometry, LightExactlyInThePlaneNDotLZero) {
+  // A directional light travelling exactly along the floor (N·L = 0 exactly) and a point light in
+  // the floor's plane far off: the floor gets no direct light, the sphere a terminator.
+  SceneParts p;
+  p.lights = "[{\"type\": \"directional\", \"direction\": [1, 0, 0], \"I\": 1},"
+             " {\"type\": \"point\", \"position\": [-50, 0, 0], \"I\": 2500},"
+             " {\"type\": \"spot\", \"position\": [0, 0, -40], \"direction\": [0, 0, 1], \"I\": 1600, \"angle\": 30,"
+             "  \"exponent\": 1e5}]";
+  sweep("N·L = 0", everyModel("\"kt\": 0.5, \"ior\": 1.5"), p, spectral::PixelSampling::Center);
+}
+
 TEST(StressGeometry, LightsInsideObjects) {
   // Every light type inside a closed opaque sphere and inside a closed glass sphere.
   SceneParts p;

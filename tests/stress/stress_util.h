@@ -89,9 +89,11 @@ inline constexpr int kBins = 8;
 
 // reduce = false turns off the wavelength skip of spectrally separable scenes (skip_options.h), so
 // that every scene gets the N-wavelength estimate with the same wavelengths per pixel and sample.
-inline spectral::Film render(const spectral::Scene& scene, int spp = 2, bool reduce = true) {
+inline spectral::Film render(const spectral::Scene& scene, int spp = 2, bool reduce = true,
+                             spectral::PixelSampling pixels = spectral::PixelSampling::Jitter) {
   spectral::RenderOptions o = spectral::RenderOptions::fromScene(scene.render);
   o.spp = spp;
+  o.pixelSampling = pixels;
   o.skip.reduceWavelengths = reduce;
   o.threads = 2;
   o.progress = false;
@@ -138,11 +140,12 @@ inline void expectClean(const spectral::Film& film, const std::string& what) {
 }
 
 // Parses, renders and checks one scene.
-inline spectral::Film renderClean(const std::string& json, const std::string& what, int spp = 2, bool reduce = true) {
+inline spectral::Film renderClean(const std::string& json, const std::string& what, int spp = 2, bool reduce = true,
+                                  spectral::PixelSampling pixels = spectral::PixelSampling::Jitter) {
   spectral::Film film{spectral::FilmOptions{1, 1}};
   try {
     const spectral::Scene scene = spectral::parseScene(json, what + ".json");
-    film = render(scene, spp, reduce);
+    film = render(scene, spp, reduce, pixels);
   } catch (const std::exception& e) {
     ADD_FAILURE() << what << ": " << e.what();
     return film;
@@ -160,12 +163,13 @@ inline std::string forAlgorithm(const std::string& material, const std::string& 
 }
 
 // Every algorithm × every model of `models`, with the given lights and objects.
-inline void sweep(const std::string& label, const std::vector<ModelCase>& models, SceneParts parts = {}) {
+inline void sweep(const std::string& label, const std::vector<ModelCase>& models, SceneParts parts = {},
+                  spectral::PixelSampling pixels = spectral::PixelSampling::Jitter) {
   for (const auto& alg : kAlgorithms)
     for (const auto& m : models) {
       parts.algorithm = alg;
       parts.material = forAlgorithm(m.json, alg);
-      renderClean(sceneJson(parts), label + " / " + alg + " / " + m.name);
+      renderClean(sceneJson(parts), label + " / " + alg + " / " + m.name, 2, true, pixels);
     }
 }
 
