@@ -28,6 +28,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "../core/text.h"
 #include "cie_tables.h"
 #include "colorimetry.h"
 
@@ -37,20 +38,6 @@ namespace {
 
 // The CIE's correction of nominal daylight CCTs for the 1968 value of c2.
 constexpr double kC2Ratio = 1.4388 / 1.4380;
-
-std::string upper(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return r;
-}
-
-bool parseNumber(std::string_view s, double& out) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
-}
 
 Spectrum fromTable(const cie::IlluminantTable& t) {
   std::vector<float> lambda(static_cast<size_t>(t.count)), value(static_cast<size_t>(t.count));
@@ -118,9 +105,7 @@ const std::map<std::string, Spectrum>& fixedIlluminants() {
 std::vector<std::string> illuminantNames() { return fixedNames(); }
 
 Spectrum illuminant(std::string_view name) {
-  std::string_view trimmed = name;
-  while (!trimmed.empty() && std::isspace(static_cast<unsigned char>(trimmed.front()))) trimmed.remove_prefix(1);
-  while (!trimmed.empty() && std::isspace(static_cast<unsigned char>(trimmed.back()))) trimmed.remove_suffix(1);
+  const std::string_view trimmed = trim(name);
   const std::string u = upper(trimmed);
 
   const auto& fixed = fixedIlluminants();

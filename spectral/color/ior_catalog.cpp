@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "../core/text.h"
 #include "ior_metals.h"
 
 namespace spectral {
@@ -53,18 +54,6 @@ std::string normalise(std::string_view s) {
     r += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   }
   return r;
-}
-
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& ch : r) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return r;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
 }
 
 struct Alias {
@@ -137,33 +126,19 @@ Ior makeNamed(std::string_view canonical) {
   throw std::logic_error(fmt::format("IOR catalogue: alias table names unknown material '{}'", canonical));
 }
 
-double parseNumber(std::string_view text, std::string_view spec, std::string_view what) {
-  const std::string_view t = trim(text);
+double requireNumber(std::string_view text, std::string_view spec, std::string_view what) {
   double v = 0.0;
-  const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (t.empty() || res.ec != std::errc() || res.ptr != t.data() + t.size() || !std::isfinite(v))
+  if (!parseNumber(trim(text), v, /*allowPlus=*/false))
     throw std::invalid_argument(
         fmt::format("IOR '{}': {} must be a finite number, got '{}'", spec, what, std::string(text)));
   return v;
-}
-
-std::vector<std::string_view> split(std::string_view s, char sep) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  while (true) {
-    const size_t p = s.find(sep, start);
-    out.push_back(s.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start));
-    if (p == std::string_view::npos) break;
-    start = p + 1;
-  }
-  return out;
 }
 
 std::vector<double> parseList(std::string_view body, std::string_view spec, std::string_view form) {
   std::vector<double> v;
   if (trim(body).empty())
     throw std::invalid_argument(fmt::format("IOR '{}': expected {}, got no values", spec, form));
-  for (std::string_view part : split(body, ',')) v.push_back(parseNumber(part, spec, "each value"));
+  for (std::string_view part : split(body, ',')) v.push_back(requireNumber(part, spec, "each value"));
   return v;
 }
 
@@ -228,7 +203,7 @@ Ior parseIorSpec(std::string_view specIn) {
     // A bare number is a constant index; anything else is a name.
     const char c0 = spec.front();
     if (std::isdigit(static_cast<unsigned char>(c0)) || c0 == '.' || c0 == '+' || c0 == '-')
-      return Ior::constant(parseNumber(spec, spec, "a constant index"), std::string(spec));
+      return Ior::constant(requireNumber(spec, spec, "a constant index"), std::string(spec));
     return namedIor(spec);
   }
   const std::string key = lower(trim(spec.substr(0, colon)));
@@ -244,7 +219,7 @@ Ior parseIorSpec(std::string_view specIn) {
     }
   };
   if (key == "constant") {
-    return wrap([&] { return Ior::constant(parseNumber(body, spec, "the constant index"), name); });
+    return wrap([&] { return Ior::constant(requireNumber(body, spec, "the constant index"), name); });
   }
   if (key == "cauchy") {
     const auto v = parseList(body, spec, "cauchy:A,B[,C] (λ in µm)");
@@ -295,8 +270,8 @@ Ior parseIorSpec(std::string_view specIn) {
       if (ln.size() != 2)
         throw std::invalid_argument(fmt::format(
             "IOR '{}': table row {} is '{}', expected WAVELENGTH_NM:N", name, row, std::string(trim(pair))));
-      l.push_back(static_cast<float>(parseNumber(ln[0], spec, fmt::format("the wavelength of row {}", row))));
-      n.push_back(static_cast<float>(parseNumber(ln[1], spec, fmt::format("n of row {}", row))));
+      l.push_back(static_cast<float>(requireNumber(ln[0], spec, fmt::format("the wavelength of row {}", row))));
+      n.push_back(static_cast<float>(requireNumber(ln[1], spec, fmt::format("n of row {}", row))));
     }
     return wrap([&] { return Ior::table(std::move(l), std::move(n), name); });
   }

@@ -9,7 +9,8 @@ set(_rgb2spec_spaces lin_rec709 acescg lin_rec2020 lin_p3d65)
 
 # The optimiser is a host tool. It cannot link spectral_core (which embeds its output), so it
 # compiles the few sources it needs itself: spectra, CIE tables, colour spaces, named illuminants.
-set(_rgb2spec_tool_src ${CMAKE_CURRENT_SOURCE_DIR}/tools/rgb2spec_opt.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/spectrum.cpp)
+set(_rgb2spec_tool_src ${CMAKE_CURRENT_SOURCE_DIR}/tools/rgb2spec_opt.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/spectrum.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/core/text.cpp)
 foreach(_f cie_tables rgb_colorspace colorimetry illuminants daylight)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/color/${_f}.cpp)
     list(APPEND _rgb2spec_tool_src ${CMAKE_CURRENT_SOURCE_DIR}/color/${_f}.cpp)

@@ -15,17 +15,12 @@
 #include <string_view>
 #include <vector>
 
+#include "../core/text.h"
 #include "../core/wavelengths.h"
 
 namespace spectral {
 
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
 
 std::string_view unquote(std::string_view s) {
   s = trim(s);

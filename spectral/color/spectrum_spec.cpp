@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../core/text.h"
 #include "colorimetry.h"
 #include "spectrum_csv.h"
 
@@ -24,44 +25,11 @@ constexpr const char* kForms =
     "samples:<nm>=<v>,<nm>=<v>,… or the path of a CSV file (path#column picks a column by number or "
     "header name); any of them may end in *<scale>";
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return r;
-}
-
-bool parseNumber(std::string_view s, double& out) {
-  s = trim(s);
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
-}
-
 double requireNumber(std::string_view s, std::string_view spec, std::string_view what) {
   double v = 0.0;
-  if (!parseNumber(s, v))
+  if (!parseNumber(trim(s), v))
     throw std::invalid_argument(fmt::format("spectrum '{}': expected {}, found '{}'", spec, what, trim(s)));
   return v;
-}
-
-std::vector<std::string_view> split(std::string_view s, char c) {
-  std::vector<std::string_view> parts;
-  size_t start = 0;
-  while (true) {
-    const size_t p = s.find(c, start);
-    parts.push_back(s.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start));
-    if (p == std::string_view::npos) break;
-    start = p + 1;
-  }
-  return parts;
 }
 
 Spectrum parseRgb(std::string_view spec, std::string_view space, std::string_view body, RgbSpectrumKind kind) {
@@ -104,7 +72,7 @@ Spectrum parseFile(std::string_view path, bool zeroOutside) {
   }
   if (column.empty()) return readSpectrumCsv(p, 1, zeroOutside);
   double c = 0.0;
-  if (parseNumber(column, c) && c == std::floor(c) && c >= 1.0 && c < 1e6)
+  if (parseNumber(trim(column), c) && c == std::floor(c) && c >= 1.0 && c < 1e6)
     return readSpectrumCsv(p, static_cast<int>(c), zeroOutside);
   return readSpectrumCsvColumn(p, column, zeroOutside);
 }
@@ -123,7 +91,7 @@ bool looksLikePath(std::string_view s) {
 Spectrum parseBase(std::string_view spec, std::string_view s, RgbSpectrumKind rgbKind) {
   const bool emissive = rgbKind == RgbSpectrumKind::Illuminant;
   double v = 0.0;
-  if (parseNumber(s, v)) return Spectrum::constant(static_cast<float>(v));
+  if (parseNumber(trim(s), v)) return Spectrum::constant(static_cast<float>(v));
 
   const size_t colon = s.find(':');
   if (colon != std::string_view::npos) {

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../core/text.h"
+
 namespace spectral {
 
 namespace {
@@ -23,11 +25,8 @@ struct Token {
   int line;
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
+// A line's blanks (lines are split at '\n').
+std::string_view trimLine(std::string_view s) { return trim(s, " \t\r"); }
 
 class Reader {
  public:
@@ -126,7 +125,7 @@ IesFile parseIes(std::string_view text, const std::string& path) {
   int tiltLine = 0;
   std::string tiltValue;
   while (rd.nextLine(line)) {
-    const std::string_view t = trim(line);
+    const std::string_view t = trimLine(line);
     if (first) {
       first = false;
       if (t == "IESNA:LM-63-1995") { f.standard = "LM-63-1995"; continue; }
@@ -139,8 +138,8 @@ IesFile parseIes(std::string_view text, const std::string& path) {
       f.standard = "LM-63-1986";
     }
     if (t.substr(0, 5) == "TILT=" || t.substr(0, 5) == "TILT ") {
-      std::string_view v = trim(t.substr(5));
-      if (!v.empty() && v.front() == '=') v = trim(v.substr(1));
+      std::string_view v = trimLine(t.substr(5));
+      if (!v.empty() && v.front() == '=') v = trimLine(v.substr(1));
       tiltValue = std::string(v);
       tiltLine = rd.line();
       tilt = true;
@@ -150,7 +149,7 @@ IesFile parseIes(std::string_view text, const std::string& path) {
       const size_t close = t.find(']');
       if (close == std::string_view::npos)
         rd.fail(rd.line(), fmt::format("keyword line '{}' has no closing ']'", std::string(t)));
-      f.keywords.emplace_back(std::string(t.substr(1, close - 1)), std::string(trim(t.substr(close + 1))));
+      f.keywords.emplace_back(std::string(t.substr(1, close - 1)), std::string(trimLine(t.substr(close + 1))));
     } else if (!t.empty()) {
       f.keywords.emplace_back("", std::string(t));  // a label line (LM-63-1986 style)
     }

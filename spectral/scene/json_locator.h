@@ -1,8 +1,10 @@
-// Positions in JSON text: nlohmann::json keeps none, so this scanner walks the text (already
-// accepted by the parser) to find where the value at a JSON pointer (RFC 6901) starts.
-// It also understands the // and /* */ comments the scene parser allows, and finds duplicate keys.
+// Positions in JSON text: nlohmann::json keeps none, so the one parse of the text (JsonDocument,
+// json_document.h: nlohmann's SAX parser, // and /* */ comments allowed) records where each value
+// starts; the locator answers where the value at a JSON pointer (RFC 6901) is, and tells the
+// duplicate keys and overflowing numbers that parse found. This header keeps nlohmann out.
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,10 +20,12 @@ struct TextPosition {
 // The position of byte `offset` of `text` (an offset past the end gives the end position).
 TextPosition positionOfOffset(std::string_view text, size_t offset);
 
+class JsonDocument;
+
 class JsonLocator {
  public:
-  // Keeps a view: `text` must outlive the locator.
-  explicit JsonLocator(std::string_view text) : text_(text) {}
+  // Parses `text` (without a depth limit) and keeps a view: `text` must outlive the locator.
+  explicit JsonLocator(std::string_view text);
 
   enum class Part { Value, Key };
   struct Location {
@@ -46,11 +50,11 @@ class JsonLocator {
     TextPosition position;
     std::string literal;
   };
-  // The first number literal that does not fit a double (e.g. 1e999).
+  // The first number literal that does not fit a double (e.g. 1e999), where it stopped the parse.
   std::optional<Number> firstOverflowingNumber() const;
 
  private:
-  std::string_view text_;
+  std::shared_ptr<const JsonDocument> doc_;
 };
 
 // RFC 6901 helpers: "/a~1b" ↔ tokens, and appending one token to a pointer.

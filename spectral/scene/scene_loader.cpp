@@ -1,14 +1,12 @@
 #include "scene_loader.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
 #include "../color/rgb_colorspace.h"
+#include "../core/input_file.h"
+#include "json_document.h"
 #include "json_locator.h"
 #include "global_keys.h"
 #include "json_reader.h"
@@ -398,50 +396,59 @@ std::string syntaxMessage(const std::string& what) {
   return close != std::string::npos ? what.substr(close + 2) : what;
 }
 
+// The JSON problem that stopped the parse, as a SceneError.
+[[noreturn]] void throwJsonProblem(const JsonDocument& doc, const JsonProblem& p, const std::string& path) {
+  const TextPosition pos = positionOfOffset(doc.text(), p.offset);
+  switch (p.kind) {
+    case JsonProblem::Kind::Overflow:
+      throw SceneError(path, pos.line, pos.column, p.pointer,
+                       fmt::format("number {} is out of range; expected a finite number", p.message));
+    case JsonProblem::Kind::NulByte:
+      throw SceneError(path, pos.line, pos.column, "",
+                       "JSON syntax error: unexpected NUL byte (0x00); a JSON text cannot contain one");
+    case JsonProblem::Kind::TooDeep:
+      throw SceneError(path, pos.line, pos.column, p.pointer,
+                       fmt::format("arrays and objects nested more than {} deep; no part of a scene needs that many",
+                                   kMaxJsonDepth));
+    case JsonProblem::Kind::Syntax: break;
+  }
+  const std::string m = syntaxMessage(p.message);
+  throw SceneError(path, pos.line, pos.column, "", m.rfind("syntax error ", 0) == 0 ? "JSON " + m : "JSON syntax error: " + m);
+}
+
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::string& path) {
-  const JsonLocator locator(text);
-  Json root;
-  try {
-    root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    const size_t off = e.byte > 0 ? e.byte - 1 : 0;
-    const TextPosition pos = positionOfOffset(text, off);
-    const std::string m = syntaxMessage(e.what());
-    throw SceneError(path, pos.line, pos.column, "",
-                     m.rfind("syntax error ", 0) == 0 ? "JSON " + m : "JSON syntax error: " + m);
-  } catch (const Json::out_of_range& e) {
-    if (const auto n = locator.firstOverflowingNumber())
-      throw SceneError(path, n->position.line, n->position.column, n->pointer,
-                       fmt::format("number {} is out of range; expected a finite number", n->literal));
-    throw SceneError(path, 0, 0, "", e.what());
-  } catch (const Json::exception& e) {
-    throw SceneError(path, 0, 0, "", fmt::format("cannot parse the scene: {}", e.what()));
-  }
-  if (const auto d = locator.firstDuplicateKey()) {
+  if (text.size() > kMaxInputFileBytes)
+    throw SceneError(path, 0, 0, "", fmt::format("the scene is larger than {} MiB, the limit for a scene file", kMaxInputFileBytes >> 20));
+  const JsonDocument doc = JsonDocument::parse(text, kMaxJsonDepth);
+  if (const auto& p = doc.problem()) throwJsonProblem(doc, *p, path);
+  if (const auto& d = doc.firstDuplicateKey()) {
     const auto slash = d->pointer.rfind('/');
     throw SceneError(path, d->position.line, d->position.column, d->pointer,
                      fmt::format("duplicate key '{}'; each key may appear once in an object", d->pointer.substr(slash + 1)));
   }
+  Scene scene;
   try {
-    Builder b(root, path);
-    return b.build(path);
+    Builder b(doc.root(), path);
+    scene = b.build(path);
   } catch (const JsonPathError& e) {
-    const auto loc = locator.locate(e.pointer(), e.atKey() ? JsonLocator::Part::Key : JsonLocator::Part::Value);
+    const auto loc = doc.locate(e.pointer(), e.atKey() ? JsonLocator::Part::Key : JsonLocator::Part::Value);
     throw SceneError(path, loc.position.line, loc.position.column, e.pointer(), e.message());
   }
+  // The builder descends far less than kMaxJsonDepth levels, so what was cut off cannot have
+  // changed its verdict: its errors (an unknown key above the deep part, say) come first.
+  if (const auto& d = doc.tooDeep()) throwJsonProblem(doc, *d, path);
+  return scene;
 }
 
 Scene loadScene(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "", "cannot read the scene file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, 0, "", fmt::format("cannot read the scene file: {}", std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SceneError(path, 0, 0, "", "cannot read the scene file: read error");
-  const std::string text = ss.str();
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw SceneError(path, 0, 0, "", fmt::format("cannot read the scene file: {}", e.what()));
+  }
   return parseScene(text, path);
 }
 

@@ -13,8 +13,11 @@ inline constexpr int kMaxImageSide = 32768;
 inline constexpr long long kMaxImagePixels = 1LL << 28;
 inline constexpr int kMaxSpp = 1 << 20;
 inline constexpr int kMaxRenderDepth = 256;
+// Arrays and objects nested deeper than this are an error (the deepest part of a scene needs 7).
+inline constexpr size_t kMaxJsonDepth = 64;
 
-// Reads, parses and validates a scene file. Every problem throws SceneError (file, line, column,
+// Reads, parses and validates a scene file (a regular file of at most kMaxInputFileBytes,
+// spectral/core/input_file.h). Every problem throws SceneError (file, line, column,
 // JSON path, what was expected); relative paths inside ("file" keys) start at the file's folder.
 Scene loadScene(const std::string& path);
 
