@@ -29,6 +29,16 @@ endif()
 if(TARGET compare AND TARGET test_compare)
   add_dependencies(test_compare compare)  # compare_cli_test runs the program
 endif()
+# cli_scene_test runs both programs on hostile scenes; cli_color_test and cli_ior_test run spectral.
+if(TARGET test_scene)
+  add_dependencies(test_scene spectral)
+  if(TARGET compare)
+    add_dependencies(test_scene compare)
+  endif()
+endif()
+if(TARGET test_color)
+  add_dependencies(test_color spectral)
+endif()
 
 # The reference suite: every scene of refscenes/ rendered by ours and by POV-Ray, each held to
 # the agreement its "compare" block states (compare exits 3 when a scene misses it).

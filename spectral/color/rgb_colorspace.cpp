@@ -56,7 +56,14 @@ const std::vector<RgbColorSpace>& spaces() {
 
 const RgbColorSpace* findColorSpace(std::string_view name) {
   for (const auto& cs : spaces())
-    if (cs.name == name || cs.ocioName == name) return &cs;
+    if (cs.name == name) return &cs;
+  return nullptr;
+}
+
+const RgbColorSpace* findColorSpaceOrAlias(std::string_view name) {
+  if (const RgbColorSpace* cs = findColorSpace(name)) return cs;
+  for (const auto& cs : spaces())
+    if (cs.ocioName == name) return &cs;
   if (name == "srgb" || name == "rec709" || name == "linear_srgb") return &spaces()[0];
   return nullptr;
 }

@@ -29,10 +29,15 @@ struct RgbColorSpace {
 RgbColorSpace makeColorSpace(std::string name, std::string ocioName, Chromaticity r, Chromaticity g,
                              Chromaticity b, Chromaticity white, std::string whiteName);
 
-// lin_rec709 (sRGB primaries, D65), lin_rec2020, lin_p3d65, acescg (AP1), aces2065_1 (AP0).
+// lin_rec709 (sRGB primaries, D65), lin_rec2020, lin_p3d65, acescg (AP1), aces2065_1 (AP0): the
+// ids colorSpaceNames() lists, and the only names colorSpace and findColorSpace accept, so that the
+// names a message offers are exactly the names accepted (the scene file, the command line).
 const RgbColorSpace& colorSpace(std::string_view name);  // throws std::invalid_argument
 const RgbColorSpace* findColorSpace(std::string_view name);
 std::vector<std::string> colorSpaceNames();
+// Also by OCIO name ("Linear Rec.709 (sRGB)") or alias (srgb, rec709, linear_srgb): for matching
+// the colour spaces of an OCIO config to ours (spectral/io/color_pipeline.cpp).
+const RgbColorSpace* findColorSpaceOrAlias(std::string_view name);
 
 // 3×3 helpers on column vectors.
 Imath::V3d mul(const Imath::M33d& m, const Imath::V3d& v);

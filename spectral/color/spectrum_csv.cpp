@@ -4,17 +4,14 @@
 #include <fmt/format.h>
 
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
 
+#include "../core/input_file.h"
 #include "../core/text.h"
 #include "../core/wavelengths.h"
 
@@ -81,24 +78,24 @@ struct Header {
 
 // Reads the whole file: either a value column by index (1-based after the wavelength) or by name.
 Spectrum read(const std::string& path, int column, const std::string* columnName, bool zeroOutside) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::invalid_argument(fmt::format("cannot read spectrum file '{}': it is a directory", path));
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::invalid_argument(
-        fmt::format("cannot open spectrum file '{}': {}", path, errno ? std::strerror(errno) : "unreadable"));
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw std::invalid_argument(fmt::format("cannot {} spectrum file '{}': {}",
+                                            e.kind() == InputFileError::Kind::CannotOpen ? "open" : "read", path, e.what()));
+  }
 
   std::vector<float> lambda, value;
   std::vector<int> lineOf;
   Header header;
   bool first = true;
   int lineNo = 0;
-  std::string raw;
-  while (std::getline(in, raw)) {
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t nl = text.find('\n', pos);
+    std::string_view line = std::string_view(text).substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    pos = nl == std::string::npos ? text.size() : nl + 1;
     ++lineNo;
-    std::string_view line = raw;
     if (lineNo == 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // BOM
     line = trim(line);
     if (line.empty() || line.front() == '#') continue;
@@ -143,6 +140,10 @@ Spectrum read(const std::string& path, int column, const std::string* columnName
     if (!std::isfinite(*v))
       throw std::invalid_argument(fmt::format("{}:{}: the value must be a finite number, found '{}'", path, lineNo,
                                               cells[static_cast<size_t>(column)]));
+    if (*v < 0.0)
+      throw std::invalid_argument(fmt::format("{}:{}: expected a non-negative value (a reflectance, transmittance or "
+                                              "emission spectrum), found '{}'",
+                                              path, lineNo, cells[static_cast<size_t>(column)]));
     if (!lambda.empty() && !(static_cast<float>(*l) > lambda.back()))
       throw std::invalid_argument(fmt::format(
           "{}:{}: wavelengths must increase strictly: {} nm follows {} nm (line {})", path, lineNo, *l, lambda.back(),
@@ -151,7 +152,6 @@ Spectrum read(const std::string& path, int column, const std::string* columnName
     value.push_back(static_cast<float>(*v));
     lineOf.push_back(lineNo);
   }
-  if (in.bad()) throw std::invalid_argument(fmt::format("{}: read error after line {}", path, lineNo));
   if (lambda.empty())
     throw std::invalid_argument(fmt::format("{}: no data rows (expected lines of wavelength_nm,value)", path));
   if (lambda.back() < kLambdaMin || lambda.front() > kLambdaMax)

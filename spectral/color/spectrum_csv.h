@@ -13,8 +13,11 @@ namespace spectral {
 // remaining line is a header if its first cell is not a number. Quoted cells are unquoted.
 // Outside the file's range the spectrum holds its end values (measured reflectances), or is zero
 // with zeroOutside (emission spectra).
-// Errors (missing file, a non-numeric cell, NaN, wavelengths not increasing, no wavelength inside
-// 360–830 nm) throw std::invalid_argument naming the file, the line and what was expected.
+// Values must be ≥ 0: every spectrum read here is a reflectance, transmittance or emission, as in
+// the scene file. The file must be a regular file of at most 256 MiB (core/input_file.h).
+// Errors (missing file, a non-numeric cell, NaN, a negative value, wavelengths not increasing, no
+// wavelength inside 360–830 nm) throw std::invalid_argument naming the file, the line and what was
+// expected.
 Spectrum readSpectrumCsv(const std::string& path, int column = 1, bool zeroOutside = false);
 Spectrum readSpectrumCsvColumn(const std::string& path, const std::string& columnName, bool zeroOutside = false);
 

@@ -32,6 +32,15 @@ double requireNumber(std::string_view s, std::string_view spec, std::string_view
   return v;
 }
 
+// Spectra are reflectances, transmittances or emission, never negative (as in the scene file).
+double requireNonNegative(std::string_view s, std::string_view spec, std::string_view what) {
+  const double v = requireNumber(s, spec, what);
+  if (v < 0.0)
+    throw std::invalid_argument(fmt::format("spectrum '{}': expected {} ≥ 0, found {} (a spectrum cannot be negative)",
+                                            spec, what, trim(s)));
+  return v;
+}
+
 Spectrum parseRgb(std::string_view spec, std::string_view space, std::string_view body, RgbSpectrumKind kind) {
   const RgbColorSpace& cs = colorSpace(space.empty() ? std::string_view("lin_rec709") : space);
   const auto parts = split(body, ',');
@@ -39,7 +48,7 @@ Spectrum parseRgb(std::string_view spec, std::string_view space, std::string_vie
     throw std::invalid_argument(
         fmt::format("spectrum '{}': expected three comma-separated numbers after 'rgb:', found {}", spec, parts.size()));
   Imath::V3d rgb;
-  for (int i = 0; i < 3; ++i) rgb[i] = requireNumber(parts[static_cast<size_t>(i)], spec, "an rgb component");
+  for (int i = 0; i < 3; ++i) rgb[i] = requireNonNegative(parts[static_cast<size_t>(i)], spec, "an rgb component");
   return rgbToSpectrum(rgb, kind, cs);
 }
 
@@ -51,7 +60,7 @@ Spectrum parseSamples(std::string_view spec, std::string_view body, bool zeroOut
       throw std::invalid_argument(
           fmt::format("spectrum '{}': expected <nm>=<value> in 'samples:', found '{}'", spec, trim(entry)));
     const double l = requireNumber(entry.substr(0, eq), spec, "a wavelength in nm");
-    const double v = requireNumber(entry.substr(eq + 1), spec, "a value");
+    const double v = requireNonNegative(entry.substr(eq + 1), spec, "a value");
     if (!(l > 0.0)) throw std::invalid_argument(fmt::format("spectrum '{}': wavelengths must be positive", spec));
     lambda.push_back(static_cast<float>(l));
     value.push_back(static_cast<float>(v));
@@ -91,7 +100,7 @@ bool looksLikePath(std::string_view s) {
 Spectrum parseBase(std::string_view spec, std::string_view s, RgbSpectrumKind rgbKind) {
   const bool emissive = rgbKind == RgbSpectrumKind::Illuminant;
   double v = 0.0;
-  if (parseNumber(trim(s), v)) return Spectrum::constant(static_cast<float>(v));
+  if (parseNumber(trim(s), v)) return Spectrum::constant(static_cast<float>(requireNonNegative(s, spec, "a constant")));
 
   const size_t colon = s.find(':');
   if (colon != std::string_view::npos) {
@@ -152,7 +161,7 @@ Spectrum parseSpectrumSpec(std::string_view spec, RgbSpectrumKind rgbKind) {
   const size_t star = s.rfind('*');
   std::error_code ec;
   if (star != std::string_view::npos && !std::filesystem::exists(std::string(s), ec)) {
-    const double scale = requireNumber(s.substr(star + 1), spec, "a scale factor after '*'");
+    const double scale = requireNonNegative(s.substr(star + 1), spec, "a scale factor after '*'");
     const std::string_view base = trim(s.substr(0, star));
     if (base.empty()) throw std::invalid_argument(fmt::format("spectrum '{}': nothing before '*'", spec));
     return parseBase(spec, base, rgbKind).scaled(static_cast<float>(scale));

@@ -126,7 +126,7 @@ struct ColorPipeline::Impl {
     std::string ws = opt.workingSpace.empty() ? std::string("scene_linear") : opt.workingSpace;
     auto cs = config->getColorSpace(ws.c_str());
     if (!cs) {
-      if (const RgbColorSpace* known = findColorSpace(ws)) cs = config->getColorSpace(known->ocioName.c_str());
+      if (const RgbColorSpace* known = findColorSpaceOrAlias(ws)) cs = config->getColorSpace(known->ocioName.c_str());
     }
     if (!cs)
       throw std::invalid_argument(fmt::format("OCIO config '{}' has no colour space '{}' (known: {})", configPath, ws,
@@ -301,11 +301,11 @@ std::optional<Chromaticities> ColorPipeline::workingSpaceChromaticities() const 
   bool linear = false;
   const Imath::M33d m = probeMatrix(impl_->referenceToWorking, linear);
   if (!linear) return std::nullopt;  // an encoded space: the attribute would mislead
-  if (const RgbColorSpace* cs = findColorSpace(impl_->working)) return Chromaticities{cs->r, cs->g, cs->b, cs->white};
+  if (const RgbColorSpace* cs = findColorSpaceOrAlias(impl_->working)) return Chromaticities{cs->r, cs->g, cs->b, cs->white};
   // Aliases of the config may carry one of our ids (the shipped config does).
   if (auto c = impl_->config->getColorSpace(impl_->working.c_str())) {
     for (size_t i = 0; i < c->getNumAliases(); ++i)
-      if (const RgbColorSpace* cs = findColorSpace(c->getAlias(i))) return Chromaticities{cs->r, cs->g, cs->b, cs->white};
+      if (const RgbColorSpace* cs = findColorSpaceOrAlias(c->getAlias(i))) return Chromaticities{cs->r, cs->g, cs->b, cs->white};
   }
   const Imath::M33d inv = m.inverse();
   auto xy = [&](const Imath::V3d& rgb) { return xyOf(mul(inv, rgb)); };

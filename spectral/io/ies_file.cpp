@@ -2,15 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "../core/input_file.h"
 #include "../core/text.h"
 
 namespace spectral {
@@ -215,14 +211,13 @@ IesFile parseIes(std::string_view text, const std::string& path) {
 }
 
 IesFile loadIes(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(fmt::format("{}: cannot read the IES file: it is a directory", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the IES file: {}", path, std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(fmt::format("{}: cannot read the IES file: read error", path));
-  return parseIes(ss.str(), path);
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw std::runtime_error(fmt::format("{}: cannot read the IES file: {}", path, e.what()));
+  }
+  return parseIes(text, path);
 }
 
 }  // namespace spectral

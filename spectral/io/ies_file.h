@@ -49,7 +49,8 @@ struct IesFile {
 // Parses the text of a file; `path` names it in messages ("PATH:LINE: message"). Throws
 // std::runtime_error for anything malformed or unsupported.
 IesFile parseIes(std::string_view text, const std::string& path);
-// Reads and parses a file (std::runtime_error naming the file when it cannot be read).
+// Reads and parses a file: a regular file of at most 256 MiB (core/input_file.h); std::runtime_error
+// naming the file when it cannot be read.
 IesFile loadIes(const std::string& path);
 
 }  // namespace spectral

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "../core/input_file.h"
+
 namespace spectral {
 
 float srgbToLinear(float v) {
@@ -25,11 +27,11 @@ std::string lower(std::string s) {
 }  // namespace
 
 RgbImage readRgbImage(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw std::runtime_error(fmt::format("{}: cannot read the image: no such file", path));
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error(fmt::format("{}: cannot read the image: it is a directory", path));
+  try {
+    checkInputFile(path, kMaxTextureFileBytes);
+  } catch (const InputFileError& e) {
+    throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, e.what()));
+  }
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();

@@ -1,5 +1,6 @@
 // Image files read as linear RGB for textures (through OpenImageIO; its headers stay in the .cpp).
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@ struct RgbImage {
 // OpenImageIO reports as sRGB, and 8- or 16-bit integer files that declare no colour space,
 // are decoded with the sRGB transfer function (IEC 61966-2-1); float files (EXR, HDR) are taken
 // as linear. Grey images are replicated to three channels, a fourth (alpha) channel is dropped.
-// Throws std::runtime_error naming the file.
+// The file must be a regular file of at most kMaxTextureFileBytes. Throws std::runtime_error
+// naming the file.
+inline constexpr std::uintmax_t kMaxTextureFileBytes = std::uintmax_t{1} << 30;  // 1 GiB
 RgbImage readRgbImage(const std::string& path);
 
 // The IEC 61966-2-1 sRGB decoding function (encoded value in [0, 1] → linear).

@@ -1,26 +1,64 @@
 #include "obj_mesh.h"
 
-#include <cerrno>
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fmt/format.h>
-#include <fstream>
 #include <stdexcept>
+#include <string_view>
 #include <tiny_obj_loader.h>
 #include <unordered_map>
 
+#include "../core/input_file.h"
+#include "../core/text.h"
+
 namespace spectral {
 
-TriangleMesh loadObjMesh(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw std::runtime_error(fmt::format("cannot read OBJ file '{}': {}", path, std::strerror(errno)));
+namespace {
+
+// tinyobjloader reads a number it cannot parse ("nan", "abc") as 0 and takes inf and nan from
+// strtod: every number of a v, vn, vt or vp line must be finite, else file:line says which.
+void checkVertexNumbers(const std::string& text, const std::string& path) {
+  int lineNo = 0;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t nl = text.find('\n', pos);
+    std::string_view line = std::string_view(text).substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    pos = nl == std::string::npos ? text.size() : nl + 1;
+    ++lineNo;
+    line = trim(line.substr(0, line.find('#')));
+    if (line.size() < 2 || line[0] != 'v') continue;
+    const size_t space = line.find_first_of(" \t");
+    const std::string_view keyword = line.substr(0, space);
+    if (keyword != "v" && keyword != "vn" && keyword != "vt" && keyword != "vp") continue;
+    for (size_t i = keyword.size(); i < line.size();) {
+      const size_t start = line.find_first_not_of(" \t\r", i);
+      if (start == std::string_view::npos) break;
+      const size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
+      const std::string_view token = line.substr(start, end - start);
+      double v = 0.0;
+      if (!parseNumber(token, v))
+        throw std::runtime_error(fmt::format("{}:{}: expected a finite number in '{}', found '{}'", path, lineNo, keyword, token));
+      i = end;
+    }
   }
+}
+
+}  // namespace
+
+TriangleMesh loadObjMesh(const std::string& path) {
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw std::runtime_error(fmt::format("cannot read OBJ file '{}': {}", path, e.what()));
+  }
+  checkVertexNumbers(text, path);
   tinyobj::ObjReaderConfig cfg;
   cfg.triangulate = true;
   cfg.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, cfg)) {
+  // From memory: the material library a file names (mtllib) is not read at all (materials are
+  // the scene's), so no file beyond the capped OBJ is opened.
+  if (!reader.ParseFromString(text, "", cfg)) {
     std::string err = reader.Error();
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
     throw std::runtime_error(fmt::format("cannot read OBJ file '{}': {}", path, err.empty() ? "parse error" : err));
@@ -28,10 +66,6 @@ TriangleMesh loadObjMesh(const std::string& path) {
   const auto& attrib = reader.GetAttrib();
   const auto nv = static_cast<long long>(attrib.vertices.size() / 3);
   const auto nn = static_cast<long long>(attrib.normals.size() / 3);
-
-  for (size_t i = 0; i < attrib.vertices.size(); ++i)
-    if (!std::isfinite(attrib.vertices[i]))
-      throw std::runtime_error(fmt::format("OBJ file '{}': vertex {} has a coordinate that is not a finite number", path, i / 3 + 1));
 
   bool allNormals = true;
   size_t corners = 0;

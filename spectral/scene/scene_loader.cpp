@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "../color/colorimetry.h"
 #include "../color/rgb_colorspace.h"
 #include "../core/input_file.h"
 #include "json_document.h"
@@ -318,9 +319,6 @@ class Builder {
             if (r.has(k)) failAt(r.path(k), fmt::format("a mesh takes either \"file\" or inline data, not both ('{}')", k), true);
           const std::string rel = readString(*f, r.path("file"));
           const std::filesystem::path fp = std::filesystem::path(baseDir_) / rel;
-          std::error_code ec;
-          if (std::filesystem::is_directory(fp, ec))
-            failAt(r.path("file"), fmt::format("cannot read OBJ file '{}': it is a directory", fp.string()));
           try {
             const TriangleMesh m = loadObjMesh(fp.string());
             sh.positions = m.positions;
@@ -367,7 +365,18 @@ class Builder {
     if (const auto* v = r.find("observer")) {
       rs.observer = readChoice(*v, r.path("observer"), {"1931", "1964"}) == 0 ? Observer::CIE1931_2deg : Observer::CIE1964_10deg;
     }
-    if (const auto* v = r.find("white")) rs.white = spectra_.parse(*v, r.path("white"), RgbSpectrumKind::Illuminant);
+    if (const auto* v = r.find("white")) {
+      rs.white = spectra_.parse(*v, r.path("white"), RgbSpectrumKind::Illuminant);
+      // Its chromaticity is what images are adapted from: without luminance it has none. Checked
+      // for both observers, since the command line may choose the other.
+      for (const Observer o : {Observer::CIE1931_2deg, Observer::CIE1964_10deg}) {
+        try {
+          (void)whiteXyz(*rs.white, o);
+        } catch (const std::invalid_argument& e) {
+          failAt(r.path("white"), fmt::format("expected a white with a luminance above 0: {}", e.what()));
+        }
+      }
+    }
     if (const auto* v = r.find("adaptation")) {
       static const AdaptationMethod methods[] = {AdaptationMethod::Bradford, AdaptationMethod::CAT16, AdaptationMethod::None};
       rs.adaptation = methods[readChoice(*v, r.path("adaptation"), {"bradford", "cat16", "none"})];

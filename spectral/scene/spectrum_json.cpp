@@ -9,6 +9,7 @@
 #include "../color/colorimetry.h"
 #include "../color/rgb_colorspace.h"
 #include "../color/spectrum_csv.h"
+#include "../core/input_file.h"
 #include "json_locator.h"
 #include "json_reader.h"
 #include "suggest.h"
@@ -94,6 +95,10 @@ Spectrum SpectrumParser::named(const std::string& name, const std::string& point
     for (const auto& n : resolving_) chain += n + " → ";
     failAt(pointer, fmt::format("spectrum '{}' refers to itself ({}{})", name, chain, name));
   }
+  if (resolving_.size() >= kMaxSpectrumReferenceDepth)
+    failAt(pointer, fmt::format("spectrum '{}' is reached through a chain of more than {} named spectra ({} → … → {}); "
+                                "a chain of references may be at most {} long",
+                                name, kMaxSpectrumReferenceDepth, resolving_.front(), name, kMaxSpectrumReferenceDepth));
   resolving_.push_back(name);
   Spectrum s;
   try {
@@ -215,9 +220,11 @@ Spectrum SpectrumParser::parseObject(const nlohmann::ordered_json& j, const std:
     } else if (form == "file") {
       const std::string rel = readString(v, vp);
       const std::filesystem::path p = std::filesystem::path(baseDir_) / rel;
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(p, ec))
-        failAt(vp, fmt::format("cannot read spectrum file '{}' (resolved to '{}'): no such file", rel, p.string()));
+      try {
+        checkInputFile(p.string());
+      } catch (const InputFileError& e) {
+        failAt(vp, fmt::format("cannot read spectrum file '{}' (resolved to '{}'): {}", rel, p.string(), e.what()));
+      }
       if (const auto* c = r.find("column")) {
         if (c->is_string())
           s = readSpectrumCsvColumn(p.string(), c->get<std::string>());

@@ -15,6 +15,10 @@
 
 namespace spectral {
 
+// How many named spectra one reference may go through ("a" → "b" → ...): each costs a level of
+// recursion, so a chain built by a program must end in an error, not in a stack overflow.
+inline constexpr size_t kMaxSpectrumReferenceDepth = 64;
+
 // Parses spectrum values, resolving names against the scene's "spectra" section. A named entry
 // is parsed at each use with that use's RGB lift (reflectance for surface coefficients,
 // illuminant for lights) unless it says "lift" itself. Errors throw JsonPathError.
