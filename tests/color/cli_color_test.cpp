@@ -149,6 +149,14 @@ TEST_F(CliColor, Errors) {
   r = run("0 --emission");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no positive luminance"), std::string::npos) << r.err;
+
+  // Issue 9: a negative spectrum printed a negative XYZ and exited 0.
+  for (const char* spec : {"-1", "-- -1", "-1 --emission", "samples:400=1,700=-1"}) {
+    r = run(spec);
+    EXPECT_EQ(r.status, 1) << spec;
+    EXPECT_EQ(r.out, "") << spec;
+    EXPECT_NE(r.err.find("a spectrum cannot be negative"), std::string::npos) << spec << ": " << r.err;
+  }
 }
 
 }  // namespace

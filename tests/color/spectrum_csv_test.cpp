@@ -122,6 +122,18 @@ TEST_F(SpectrumCsv, ErrorsNameTheFileAndLine) {
   EXPECT_NE(e.find("directory"), std::string::npos) << e;
 }
 
+// Issue 9: a spectrum is never negative, as inline samples in the scene file already said; and a
+// file that is not a regular one is refused at once (reading /dev/zero never ended).
+TEST_F(SpectrumCsv, NegativeValuesAndSpecialFiles) {
+  const auto p = write("neg.csv", "nm,v\n400,0.5\n700,-0.5\n");
+  std::string e = errorOf(p);
+  EXPECT_NE(e.find(p + ":3: expected a non-negative value"), std::string::npos) << e;
+  EXPECT_NE(e.find("'-0.5'"), std::string::npos) << e;
+  EXPECT_FLOAT_EQ(readSpectrumCsv(write("zero.csv", "400,0\n700,-0\n"))(500.0f), 0.0f);  // −0 is 0
+  e = errorOf("/dev/zero");
+  EXPECT_NE(e.find("cannot read spectrum file '/dev/zero': it is not a regular file"), std::string::npos) << e;
+}
+
 TEST_F(SpectrumCsv, ColumnByNameErrors) {
   const auto p = write("p.csv", "nm,red,green\n400,1,2\n");
   try {

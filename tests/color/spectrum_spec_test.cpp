@@ -23,6 +23,17 @@ std::string errorOf(const std::string& spec) {
   return {};
 }
 
+// Issue 9 (`spectral color -1` printed a negative XYZ): no form gives a negative spectrum.
+TEST(SpectrumSpec, NegativeIsAnError) {
+  for (const char* spec : {"-1", " -0.5 ", "rgb:0.2,-0.1,0.3", "samples:400=0.5,700=-0.1", "D65*-2"}) {
+    SCOPED_TRACE(spec);
+    const std::string e = errorOf(spec);
+    EXPECT_NE(e.find("a spectrum cannot be negative"), std::string::npos) << e;
+  }
+  EXPECT_EQ(parseSpectrumSpec("0").constantValue(), 0.0f);
+  EXPECT_EQ(parseSpectrumSpec("D65*0")(500.0f), 0.0f);
+}
+
 TEST(SpectrumSpec, Forms) {
   EXPECT_EQ(parseSpectrumSpec("0.5").constantValue(), 0.5f);
   EXPECT_EQ(parseSpectrumSpec(" 1e-1 ").constantValue(), 0.1f);
