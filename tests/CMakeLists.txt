@@ -29,6 +29,12 @@ endif()
 if(TARGET compare AND TARGET test_compare)
   add_dependencies(test_compare compare)  # compare_cli_test runs the program
 endif()
+if(TARGET test_robustness)
+  add_dependencies(test_robustness spectral)  # the catalogue and the interruption test run the programs
+  if(TARGET compare)
+    add_dependencies(test_robustness compare)
+  endif()
+endif()
 
 # The reference suite: every scene of refscenes/ rendered by ours and by POV-Ray, each held to
 # the agreement its "compare" block states (compare exits 3 when a scene misses it).

@@ -1,6 +1,7 @@
 // `compare run SCENE -o DIR` and `compare suite DIR -o DIR`: both renderers, the metrics, the report.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -78,9 +79,26 @@ int runSuite(const RunArgs& a) {
 
 void addOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("-o,--out", a->out, "report folder")->capture_default_str();
-  cmd->add_option("--spp", a->opt.spp, "samples per pixel for both renderers (0: the scene's compare.spp or render.spp)");
-  cmd->add_option("--threads", a->opt.threads, "threads for both renderers (0: all)");
-  cmd->add_option("--pov-timeout", a->opt.povTimeoutSeconds, "seconds POV-Ray may take per scene")->capture_default_str();
+  cmd->add_option("--spp", a->opt.spp, "samples per pixel for both renderers (0: the scene's compare.spp or render.spp)")
+      ->check(CLI::Range(0, kMaxSpp));
+  cmd->add_option("--threads", a->opt.threads, fmt::format("threads for both renderers, 0 (all) to {}", kMaxThreads))
+      ->check(CLI::Range(0, kMaxThreads));
+  cmd->add_option("--pov-timeout", a->opt.povTimeoutSeconds, "seconds POV-Ray may take per scene (a positive number)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            double v = 0;
+            size_t used = 0;
+            try {
+              v = std::stod(s, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used != s.size() || !std::isfinite(v) || !(v > 0.0))
+              return "expected a positive number of seconds, got '" + s + "'";
+            return std::string();
+          },
+          "SECONDS"));
   cmd->add_option("--povray", a->opt.povray, "the POV-Ray program")->capture_default_str();
   cmd->add_flag("--jitter", a->opt.jitter, "jittered sub-pixel samples in both renderers (default: the same fixed grid)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");

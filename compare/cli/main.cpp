@@ -17,6 +17,7 @@
 
 #include "compare/lib/html_report.h"
 #include "compare/lib/image_metrics.h"
+#include "spectral/io/signal_cleanup.h"
 
 namespace spectral::compare::cli {
 
@@ -154,10 +155,24 @@ void addImagesCommand(CLI::App& app) {
 }  // namespace spectral::compare::cli
 
 int main(int argc, char** argv) {
+  spectral::installSignalCleanup();  // temporaries of the files being written go on SIGINT/SIGTERM
   CLI::App app{"compare: measures how far two renders are apart and writes a self-contained HTML report"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "compare 0.1.0");
   spectral::compare::cli::registerCommands(app);
+  // CLI11 reports a misspelt command only as "A subcommand is required": name it, and the commands.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {
+      known += (known.empty() ? "" : ", ") + c->get_name();
+      found |= c->get_name() == argv[1];
+    }
+    if (!found) {
+      std::fprintf(stderr, "%s: unknown command '%s' (expected one of: %s)\n", "compare", argv[1], known.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

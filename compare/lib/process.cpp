@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -31,11 +32,38 @@ std::string findOnPath(const std::string& program) {
   return "";
 }
 
+namespace {
+
+// The program to execute: a name with a slash is a path, relative to the current folder (not to
+// the child's working folder), made absolute here; any other name is looked up on PATH.
+std::string resolveProgram(const std::string& program) {
+  if (program.empty()) throw std::runtime_error("cannot run '': no program given");
+  if (program.find('/') == std::string::npos) {
+    const std::string exe = findOnPath(program);
+    if (exe.empty()) throw std::runtime_error("cannot run '" + program + "': not found on PATH (is it installed?)");
+    return exe;
+  }
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(program, ec);
+  const std::string exe = ec ? program : abs.string();
+  struct stat st {};
+  if (stat(exe.c_str(), &st) != 0)
+    throw std::runtime_error("cannot run '" + program + "': " + (errno == ENOENT ? std::string("no such file")
+                                                                                  : std::string(std::strerror(errno))));
+  if (S_ISDIR(st.st_mode)) throw std::runtime_error("cannot run '" + program + "': it is a folder, not a program");
+  if (!S_ISREG(st.st_mode) || access(exe.c_str(), X_OK) != 0)
+    throw std::runtime_error("cannot run '" + program + "': not an executable file");
+  return exe;
+}
+
+}  // namespace
+
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workingDir,
                          double timeoutSeconds) {
   if (argv.empty()) throw std::runtime_error("runProcess: empty argument vector");
-  const std::string exe = findOnPath(argv[0]);
-  if (exe.empty()) throw std::runtime_error("cannot run '" + argv[0] + "': not found on PATH (is it installed?)");
+  if (!(timeoutSeconds > 0.0))
+    throw std::invalid_argument("runProcess: the time limit must be a positive number of seconds");
+  const std::string exe = resolveProgram(argv[0]);
 
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));

@@ -14,7 +14,9 @@ struct ProcessResult {
   double seconds = 0.0;   // wall-clock run time
 };
 
-// Throws std::runtime_error when the program cannot be started (e.g. not installed).
+// argv[0] with a slash is a path relative to the current folder (not to workingDir), else a name
+// looked up on PATH. Throws std::runtime_error when the program cannot be started ("no such
+// file", "not found on PATH", not executable), std::invalid_argument unless timeoutSeconds > 0.
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workingDir,
                          double timeoutSeconds);
 

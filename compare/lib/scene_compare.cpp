@@ -115,7 +115,10 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   const ProcessResult pr = runProcess(argv, work.string(), opt.povTimeoutSeconds);
   if (pr.timedOut)
     throw std::runtime_error(fmt::format("{}: POV-Ray did not finish within {} s", scenePath.string(), opt.povTimeoutSeconds));
-  if (pr.exitCode != 0 || !fs::exists(work / "pov.exr"))
+  if (pr.exitCode == 0 && !fs::exists(work / "pov.exr"))
+    throw std::runtime_error(fmt::format("{}: POV-Ray ({}) exited with status 0 but produced no image: expected '{}'",
+                                         scenePath.string(), opt.povray, (work / "pov.exr").string()));
+  if (pr.exitCode != 0)
     throw std::runtime_error(fmt::format("{}: POV-Ray failed (exit {}):\n{}", scenePath.string(), pr.exitCode,
                                          pr.output.size() > 4000 ? pr.output.substr(pr.output.size() - 4000) : pr.output));
   RgbImage reference = readRgbImage((work / "pov.exr").string());

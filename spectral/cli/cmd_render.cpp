@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -18,6 +20,7 @@
 
 #include "commands.h"
 #include "spectral/color/colorimetry.h"
+#include "spectral/io/atomic_write.h"
 #include "spectral/io/color_pipeline.h"
 #include "spectral/io/display_output.h"
 #include "spectral/io/exr_output.h"
@@ -32,7 +35,7 @@ namespace {
 struct RenderArgs {
   std::string scene, exr, png, spectralExr;
   std::optional<int> wavelengths, spp, threads;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // checked by seedValidator
   std::optional<std::string> sampling;
   std::string pixel = "jitter";
   int spectralBins = 47;  // 10 nm bins over 360–830 nm
@@ -76,17 +79,43 @@ void adaptImage(ImageBuffer& xyz, const Imath::M33d& m) {
   }
 }
 
+// A seed as the scene file takes it: a decimal integer from 0 to 2^32 − 1, nothing else.
+std::optional<std::uint32_t> parseSeed(const std::string& s) {
+  if (s.empty() || s.size() > 10 || s.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const unsigned long long v = std::stoull(s);
+  if (v > 4294967295ULL) return std::nullopt;
+  return static_cast<std::uint32_t>(v);
+}
+
+// Every pixel of the film must be a finite colour: a non-finite one is a defect of the renderer
+// (the models saturate instead of overflowing), reported here rather than written.
+void requireFinite(const ImageBuffer& xyz) {
+  for (int y = 0; y < xyz.height; ++y)
+    for (int x = 0; x < xyz.width; ++x)
+      for (int c = 0; c < xyz.channels; ++c)
+        if (!std::isfinite(xyz.at(x, y, c)))
+          throw std::runtime_error(fmt::format(
+              "pixel ({}, {}) is not a finite colour (XYZ = {}, {}, {}); nothing was written", x, y, xyz.at(x, y, 0),
+              xyz.at(x, y, 1), xyz.at(x, y, 2)));
+}
+
 int runRender(const RenderArgs& a) {
   requireExtension(a.exr, "-o", {".exr"});
   if (!a.png.empty()) requireExtension(a.png, "--png", {".png", ".jpg", ".jpeg"});
   if (!a.spectralExr.empty()) requireExtension(a.spectralExr, "--spectral-exr", {".exr"});
+  // Every output is checked before anything is rendered, written to a temporary beside its
+  // target after the render, and the set is renamed into place only when all are written.
+  AtomicWriteSet outputs;
+  outputs.add(a.exr);
+  if (!a.png.empty()) outputs.add(a.png);
+  if (!a.spectralExr.empty()) outputs.add(a.spectralExr);
 
   const Scene scene = loadScene(a.scene);
 
   RenderOptions opt = RenderOptions::fromScene(scene.render);
   if (a.wavelengths) opt.wavelengths = *a.wavelengths;
   if (a.spp) opt.spp = *a.spp;
-  if (a.seed) opt.seed = *a.seed;
+  if (a.seed) opt.seed = *parseSeed(*a.seed);
   if (a.threads) opt.threads = *a.threads;
   if (a.sampling) opt.sampling = parseSampling(*a.sampling);
   opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : a.pixel == "grid" ? PixelSampling::Grid : PixelSampling::Jitter;
@@ -114,16 +143,18 @@ int runRender(const RenderArgs& a) {
 
   ImageBuffer xyz = film.xyzImage();
   if (adapt) adaptImage(xyz, *adapt);
-  writeLinearExr(a.exr, xyz, pipeline);
-  if (!a.png.empty()) writeDisplayImage(a.png, xyz, pipeline);
+  requireFinite(xyz);
+  writeLinearExr(a.exr, xyz, pipeline, &outputs);
+  if (!a.png.empty()) writeDisplayImage(a.png, xyz, pipeline, &outputs);
   if (!a.spectralExr.empty()) {
     ImageBuffer preview = xyz;
     pipeline.toWorkingSpace(preview);
     const ImageBuffer bins = film.binImage();
     std::vector<double> wl;
     for (int b = 0; b < film.options().spectralBins; ++b) wl.push_back(film.binCenter(b));
-    writeSpectralExr(a.spectralExr, bins, wl, preview, pipeline.workingSpaceChromaticities());
+    writeSpectralExr(a.spectralExr, bins, wl, preview, pipeline.workingSpaceChromaticities(), &outputs);
   }
+  outputs.commit();
 
   if (!a.quiet && isatty(STDERR_FILENO)) {
     const RenderStats& st = renderer.stats();
@@ -148,8 +179,14 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--wavelengths", args->wavelengths, "wavelengths per ray: 4, 8 or 16")
       ->check(CLI::IsMember({4, 8, 16}));
   cmd->add_option("--spp", args->spp, "samples per pixel")->check(CLI::Range(1, kMaxSpp));
-  cmd->add_option("--seed", args->seed, "random seed (same seed, same image, whatever the threads)");
-  cmd->add_option("--threads", args->threads, "render threads (0: all)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "random seed, 0 to 4294967295 (same seed, same image, whatever the threads)")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return parseSeed(s) ? std::string() : "expected an integer from 0 to 4294967295, got '" + s + "'";
+          },
+          "SEED"));
+  cmd->add_option("--threads", args->threads, fmt::format("render threads, 0 (all) to {}", kMaxThreads))
+      ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--sampling", args->sampling, "wavelength sampling: visible, uniform or even")
       ->check(CLI::IsMember({"visible", "uniform", "even"}));
   cmd->add_option("--pixel", args->pixel, "pixel sampling: jitter (stratified), center, or grid (the strata centres)")

@@ -45,7 +45,7 @@ std::vector<std::uint8_t> quantize8(const ImageBuffer& img, bool dither) {
 }
 
 void writeImage8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8,
-                 int jpegQuality) {
+                 int jpegQuality, AtomicWriteSet* set) {
   if (width <= 0 || height <= 0 || rgb8.size() != static_cast<size_t>(width) * height * 3)
     throw std::invalid_argument(fmt::format("cannot write '{}': expected a non-empty {}x{} RGB image", path, width, height));
   writeAtomically(path, [&](const std::string& tmp) {
@@ -57,13 +57,15 @@ void writeImage8(const std::string& path, int width, int height, const std::vect
     if (!out->open(tmp, spec)) throw std::runtime_error(out->geterror());
     if (!out->write_image(OIIO::TypeDesc::UINT8, rgb8.data())) throw std::runtime_error(out->geterror());
     if (!out->close()) throw std::runtime_error(out->geterror());
-  });
+  }, set);
 }
 
-void writeDisplayImage(const std::string& path, const ImageBuffer& xyz, const ColorPipeline& pipeline) {
+void writeDisplayImage(const std::string& path, const ImageBuffer& xyz, const ColorPipeline& pipeline,
+                       AtomicWriteSet* set) {
   ImageBuffer disp = xyz;
   pipeline.toDisplay(disp);
-  writeImage8(path, disp.width, disp.height, quantize8(disp, pipeline.options().dither), pipeline.options().jpegQuality);
+  writeImage8(path, disp.width, disp.height, quantize8(disp, pipeline.options().dither), pipeline.options().jpegQuality,
+              set);
 }
 
 void writeDisplayImage(const std::string& path, const Film& film, const ColorPipeline& pipeline) {

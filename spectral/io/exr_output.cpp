@@ -25,7 +25,7 @@ Imf::Chromaticities toImf(const Chromaticities& c) {
 }  // namespace
 
 void writeRgbExr(const std::string& path, const ImageBuffer& rgb, const std::optional<Chromaticities>& chroma,
-                 const std::vector<std::pair<std::string, std::string>>& stringAttributes) {
+                 const std::vector<std::pair<std::string, std::string>>& stringAttributes, AtomicWriteSet* set) {
   if (rgb.channels != 3 || rgb.width <= 0 || rgb.height <= 0)
     throw std::invalid_argument(fmt::format("cannot write '{}': expected a non-empty 3-channel image, got {}x{}x{}",
                                             path, rgb.width, rgb.height, rgb.channels));
@@ -44,13 +44,14 @@ void writeRgbExr(const std::string& path, const ImageBuffer& rgb, const std::opt
     Imf::OutputFile out(tmp.c_str(), header);
     out.setFrameBuffer(fb);
     out.writePixels(rgb.height);
-  });
+  }, set);
 }
 
-void writeLinearExr(const std::string& path, const ImageBuffer& xyz, const ColorPipeline& pipeline) {
+void writeLinearExr(const std::string& path, const ImageBuffer& xyz, const ColorPipeline& pipeline,
+                    AtomicWriteSet* set) {
   ImageBuffer rgb = xyz;
   pipeline.toWorkingSpace(rgb);
-  writeRgbExr(path, rgb, pipeline.workingSpaceChromaticities(), {{"colorSpace", pipeline.workingSpace()}});
+  writeRgbExr(path, rgb, pipeline.workingSpaceChromaticities(), {{"colorSpace", pipeline.workingSpace()}}, set);
 }
 
 void writeLinearExr(const std::string& path, const Film& film, const ColorPipeline& pipeline) {

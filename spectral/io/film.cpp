@@ -65,9 +65,10 @@ ImageBuffer Film::xyzImage() const {
   for (int y = 0; y < opt_.height; ++y)
     for (int x = 0; x < opt_.width; ++x) {
       const Imath::V3d v = pixelXyz(x, y);
-      img.at(x, y, 0) = static_cast<float>(v.x);
-      img.at(x, y, 1) = static_cast<float>(v.y);
-      img.at(x, y, 2) = static_cast<float>(v.z);
+      const double m = kMaxXyz;
+      img.at(x, y, 0) = static_cast<float>(std::clamp(v.x, -m, m));
+      img.at(x, y, 1) = static_cast<float>(std::clamp(v.y, -m, m));
+      img.at(x, y, 2) = static_cast<float>(std::clamp(v.z, -m, m));
     }
   return img;
 }
@@ -76,7 +77,10 @@ ImageBuffer Film::binImage() const {
   ImageBuffer img(opt_.width, opt_.height, opt_.spectralBins);
   for (int y = 0; y < opt_.height; ++y)
     for (int x = 0; x < opt_.width; ++x)
-      for (int b = 0; b < opt_.spectralBins; ++b) img.at(x, y, b) = static_cast<float>(pixelBin(x, y, b));
+      for (int b = 0; b < opt_.spectralBins; ++b) {
+        const double m = std::numeric_limits<float>::max();
+        img.at(x, y, b) = static_cast<float>(std::clamp(pixelBin(x, y, b), -m, m));
+      }
   return img;
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 #include <Imath/ImathVec.h>
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "../color/colorimetry.h"
@@ -44,6 +46,14 @@ class CmfLookup {
 
 // Not synchronised: threads may add samples concurrently only to distinct pixels (e.g. one tile
 // each), or each use their own Film and merge().
+//
+// Overflow saturates, it never becomes NaN: a sample's L(λ)/pdf(λ) beyond the float range (an
+// intense light over a small pdf, or an infinite L) counts as ±FLT_MAX, so that its product with
+// a CMF value of 0 is 0 instead of ∞·0; the sums are in double; and xyzImage() saturates at
+// ±kMaxXyz, small enough that the colour matrices after it (working space, display, adaptation:
+// rows of absolute sum below 64) stay finite in float. A NaN that L itself carries stays NaN.
+inline constexpr float kMaxXyz = std::numeric_limits<float>::max() / 64.0f;
+
 class Film {
  public:
   // Throws std::invalid_argument for a non-positive size or a negative bin count.
@@ -61,7 +71,7 @@ class Film {
     // L/pdf per wavelength; terminated wavelengths (pdf 0) give 0 whatever L holds. (Scalar code:
     // the CMF look-ups are gathers, and g++ 12 does not vectorise this division once inlined.)
     std::array<float, N> v;
-    for (int i = 0; i < N; ++i) v[i] = w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f;
+    for (int i = 0; i < N; ++i) v[i] = saturate(w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f);
     Imath::V3f xyz(0.0f);
     for (int i = 0; i < N; ++i) xyz += cmf_(w.lambda[i]) * v[i];  // table look-ups: scalar
     if (opt_.spectralBins > 0) {
@@ -86,7 +96,7 @@ class Film {
   Prepared<N> prepare(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) const {
     Prepared<N> s;
     for (int i = 0; i < N; ++i) {
-      const float v = w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f;
+      const float v = saturate(w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f);
       s.xyz += cmf_(w.lambda[i]) * v;
       s.lambda[i] = w.lambda[i];
       s.value[i] = v / N;
@@ -124,6 +134,10 @@ class Film {
   void merge(const Film& other);
 
  private:
+  // ±∞ → ±FLT_MAX; NaN stays NaN (std::clamp compares false both ways).
+  static float saturate(float v) {
+    return std::clamp(v, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+  }
   void addToBin(size_t p, float lambda, float value);
 
   FilmOptions opt_;

@@ -114,7 +114,8 @@ char* sliceBase(ImageBuffer& img, int channel, const Imath::Box2i& dw) {
 }  // namespace
 
 void writeSpectralExr(const std::string& path, const ImageBuffer& spectral, const std::vector<double>& wavelengthsNm,
-                      const ImageBuffer& rgbPreview, const std::optional<Chromaticities>& previewChromaticities) {
+                      const ImageBuffer& rgbPreview, const std::optional<Chromaticities>& previewChromaticities,
+                      AtomicWriteSet* set) {
   const int nb = static_cast<int>(wavelengthsNm.size());
   if (nb == 0 || spectral.channels != nb || spectral.width <= 0 || spectral.height <= 0)
     throw std::invalid_argument(fmt::format(
@@ -160,7 +161,7 @@ void writeSpectralExr(const std::string& path, const ImageBuffer& spectral, cons
     Imf::OutputFile out(tmp.c_str(), header);
     out.setFrameBuffer(fb);
     out.writePixels(spectral.height);
-  });
+  }, set);
 }
 
 void writeSpectralExr(const std::string& path, const Film& film, const ColorPipeline& pipeline) {

@@ -18,6 +18,7 @@
 namespace spectral {
 
 class Film;
+class AtomicWriteSet;
 
 inline constexpr const char* kSpectralLayoutVersion = "1.0";
 inline constexpr const char* kEmissiveUnits = "W.m^-2.sr^-1";
@@ -39,9 +40,10 @@ struct SpectralExrImage {
 };
 
 // Low level: spectral has one channel per wavelength (strictly increasing, > 0); rgbPreview is
-// empty or 3 channels of the same size. Atomic; errors name the file.
+// empty or 3 channels of the same size. Atomic; errors name the file. With a set, only written into it.
 void writeSpectralExr(const std::string& path, const ImageBuffer& spectral, const std::vector<double>& wavelengthsNm,
-                      const ImageBuffer& rgbPreview, const std::optional<Chromaticities>& previewChromaticities);
+                      const ImageBuffer& rgbPreview, const std::optional<Chromaticities>& previewChromaticities,
+                      AtomicWriteSet* set = nullptr);
 // The film's spectral bins (at the bin centres) and its XYZ in the pipeline's working space as
 // preview. Throws std::invalid_argument if the film has no spectral bins.
 void writeSpectralExr(const std::string& path, const Film& film, const ColorPipeline& pipeline);

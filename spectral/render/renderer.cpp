@@ -25,6 +25,7 @@
 #include "embree_scene.h"
 #include "integrator_factory.h"
 #include "sampler.h"
+#include "spectral/scene/scene_loader.h"
 
 namespace spectral {
 
@@ -106,8 +107,9 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
       kSupportedWavelengthCounts.end())
     throw std::invalid_argument(fmt::format("render: wavelengths must be 4, 8 or 16, got {}", opt_.wavelengths));
   if (opt_.spp < 1) throw std::invalid_argument(fmt::format("render: spp must be at least 1, got {}", opt_.spp));
-  if (opt_.threads < 0)
-    throw std::invalid_argument(fmt::format("render: threads must be 0 (all) or positive, got {}", opt_.threads));
+  if (opt_.threads < 0 || opt_.threads > kMaxThreads)
+    throw std::invalid_argument(
+        fmt::format("render: threads must be 0 (all) or 1 to {}, got {}", kMaxThreads, opt_.threads));
   if (opt_.tileSize < 1)
     throw std::invalid_argument(fmt::format("render: tile size must be at least 1, got {}", opt_.tileSize));
   if (opt_.spectralBins < 0)

@@ -106,8 +106,18 @@ class Builder {
   Camera camera(const Json& j, const std::string& p) {
     const ObjectReader r(j, p, "the camera", {"position", "look_at", "up", "fov", "resolution"});
     Camera c;
-    if (const auto* v = r.find("position")) c.position = readVec3(*v, r.path("position"));
-    if (const auto* v = r.find("look_at")) c.lookAt = readVec3(*v, r.path("look_at"));
+    // Embree takes rays whose origin lies within ±1.844e18 (its FLT_LARGE) and aborts on others.
+    auto cameraPoint = [&](const char* key, Vec3& out) {
+      if (const auto* v = r.find(key)) {
+        out = readVec3(*v, r.path(key));
+        for (int i = 0; i < 3; ++i)
+          if (!(std::fabs(out[i]) <= kMaxCameraCoordinate))
+            failAt(r.path(key), fmt::format("coordinate {} is beyond the ray tracer's range; expected |x|, |y|, |z| ≤ {:g}",
+                                            v->dump(), kMaxCameraCoordinate));
+      }
+    };
+    cameraPoint("position", c.position);
+    cameraPoint("look_at", c.lookAt);
     if (const auto* v = r.find("up")) c.up = readDirection(*v, r.path("up"));
     if (const auto* v = r.find("fov")) {
       c.fovDeg = readFloat(*v, r.path("fov"));
@@ -123,10 +133,16 @@ class Builder {
       if (static_cast<long long>(c.width) * c.height > kMaxImagePixels)
         failAt(rp, fmt::format("{} × {} pixels is more than the limit of 2^28 = {} pixels", c.width, c.height, kMaxImagePixels));
     }
-    const Vec3 dir = c.lookAt - c.position;
-    if (!(dir.length() > 0.0f))
+    // In double: a direction of length above ~1.8e19 has a squared length beyond float, and its
+    // float normalisation would be the zero vector.
+    const Imath::V3d dir = Imath::V3d(c.lookAt) - Imath::V3d(c.position);
+    if (!(dir.length() > 0.0))
       failAt(r.has("look_at") ? r.path("look_at") : p, "the camera's look_at must differ from its position");
-    if (!((dir.normalized() % c.up.normalized()).length() > 1e-6f))
+    if (!std::isfinite(static_cast<float>(dir.length())))
+      failAt(r.has("look_at") ? r.path("look_at") : p,
+             fmt::format("the camera's look_at is {:g} away from its position, beyond the float range; expected a "
+                         "distance below 3.4e38", dir.length()));
+    if (!((dir.normalized() % Imath::V3d(c.up).normalized()).length() > 1e-6))
       failAt(r.has("up") ? r.path("up") : p, "the camera's up vector must not be parallel to the viewing direction");
     return c;
   }

@@ -13,6 +13,10 @@ inline constexpr int kMaxImageSide = 32768;
 inline constexpr long long kMaxImagePixels = 1LL << 28;
 inline constexpr int kMaxSpp = 1 << 20;
 inline constexpr int kMaxRenderDepth = 256;
+// Camera position and look_at: rays from farther away are outside what Embree intersects.
+inline constexpr float kMaxCameraCoordinate = 1e18f;
+// Render threads a command line may ask for (TBB arenas far beyond the core count fail).
+inline constexpr int kMaxThreads = 1024;
 
 // Reads, parses and validates a scene file. Every problem throws SceneError (file, line, column,
 // JSON path, what was expected); relative paths inside ("file" keys) start at the file's folder.
