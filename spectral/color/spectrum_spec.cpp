@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../core/text.h"
 #include "colorimetry.h"
 #include "spectrum_csv.h"
 
@@ -24,44 +25,20 @@ constexpr const char* kForms =
     "samples:<nm>=<v>,<nm>=<v>,… or the path of a CSV file (path#column picks a column by number or "
     "header name); any of them may end in *<scale>";
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return r;
-}
-
-bool parseNumber(std::string_view s, double& out) {
-  s = trim(s);
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
-}
-
 double requireNumber(std::string_view s, std::string_view spec, std::string_view what) {
   double v = 0.0;
-  if (!parseNumber(s, v))
+  if (!parseNumber(trim(s), v))
     throw std::invalid_argument(fmt::format("spectrum '{}': expected {}, found '{}'", spec, what, trim(s)));
   return v;
 }
 
-std::vector<std::string_view> split(std::string_view s, char c) {
-  std::vector<std::string_view> parts;
-  size_t start = 0;
-  while (true) {
-    const size_t p = s.find(c, start);
-    parts.push_back(s.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start));
-    if (p == std::string_view::npos) break;
-    start = p + 1;
-  }
-  return parts;
+// Spectra are reflectances, transmittances or emission, never negative (as in the scene file).
+double requireNonNegative(std::string_view s, std::string_view spec, std::string_view what) {
+  const double v = requireNumber(s, spec, what);
+  if (v < 0.0)
+    throw std::invalid_argument(fmt::format("spectrum '{}': expected {} ≥ 0, found {} (a spectrum cannot be negative)",
+                                            spec, what, trim(s)));
+  return v;
 }
 
 Spectrum parseRgb(std::string_view spec, std::string_view space, std::string_view body, RgbSpectrumKind kind) {
@@ -71,7 +48,7 @@ Spectrum parseRgb(std::string_view spec, std::string_view space, std::string_vie
     throw std::invalid_argument(
         fmt::format("spectrum '{}': expected three comma-separated numbers after 'rgb:', found {}", spec, parts.size()));
   Imath::V3d rgb;
-  for (int i = 0; i < 3; ++i) rgb[i] = requireNumber(parts[static_cast<size_t>(i)], spec, "an rgb component");
+  for (int i = 0; i < 3; ++i) rgb[i] = requireNonNegative(parts[static_cast<size_t>(i)], spec, "an rgb component");
   return rgbToSpectrum(rgb, kind, cs);
 }
 
@@ -83,7 +60,7 @@ Spectrum parseSamples(std::string_view spec, std::string_view body, bool zeroOut
       throw std::invalid_argument(
           fmt::format("spectrum '{}': expected <nm>=<value> in 'samples:', found '{}'", spec, trim(entry)));
     const double l = requireNumber(entry.substr(0, eq), spec, "a wavelength in nm");
-    const double v = requireNumber(entry.substr(eq + 1), spec, "a value");
+    const double v = requireNonNegative(entry.substr(eq + 1), spec, "a value");
     if (!(l > 0.0)) throw std::invalid_argument(fmt::format("spectrum '{}': wavelengths must be positive", spec));
     lambda.push_back(static_cast<float>(l));
     value.push_back(static_cast<float>(v));
@@ -104,7 +81,7 @@ Spectrum parseFile(std::string_view path, bool zeroOutside) {
   }
   if (column.empty()) return readSpectrumCsv(p, 1, zeroOutside);
   double c = 0.0;
-  if (parseNumber(column, c) && c == std::floor(c) && c >= 1.0 && c < 1e6)
+  if (parseNumber(trim(column), c) && c == std::floor(c) && c >= 1.0 && c < 1e6)
     return readSpectrumCsv(p, static_cast<int>(c), zeroOutside);
   return readSpectrumCsvColumn(p, column, zeroOutside);
 }
@@ -123,7 +100,7 @@ bool looksLikePath(std::string_view s) {
 Spectrum parseBase(std::string_view spec, std::string_view s, RgbSpectrumKind rgbKind) {
   const bool emissive = rgbKind == RgbSpectrumKind::Illuminant;
   double v = 0.0;
-  if (parseNumber(s, v)) return Spectrum::constant(static_cast<float>(v));
+  if (parseNumber(trim(s), v)) return Spectrum::constant(static_cast<float>(requireNonNegative(s, spec, "a constant")));
 
   const size_t colon = s.find(':');
   if (colon != std::string_view::npos) {
@@ -184,7 +161,7 @@ Spectrum parseSpectrumSpec(std::string_view spec, RgbSpectrumKind rgbKind) {
   const size_t star = s.rfind('*');
   std::error_code ec;
   if (star != std::string_view::npos && !std::filesystem::exists(std::string(s), ec)) {
-    const double scale = requireNumber(s.substr(star + 1), spec, "a scale factor after '*'");
+    const double scale = requireNonNegative(s.substr(star + 1), spec, "a scale factor after '*'");
     const std::string_view base = trim(s.substr(0, star));
     if (base.empty()) throw std::invalid_argument(fmt::format("spectrum '{}': nothing before '*'", spec));
     return parseBase(spec, base, rgbKind).scaled(static_cast<float>(scale));

@@ -2,14 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "../core/input_file.h"
+#include "../core/text.h"
 
 namespace spectral {
 
@@ -23,11 +21,8 @@ struct Token {
   int line;
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
+// A line's blanks (lines are split at '\n').
+std::string_view trimLine(std::string_view s) { return trim(s, " \t\r"); }
 
 class Reader {
  public:
@@ -126,7 +121,7 @@ IesFile parseIes(std::string_view text, const std::string& path) {
   int tiltLine = 0;
   std::string tiltValue;
   while (rd.nextLine(line)) {
-    const std::string_view t = trim(line);
+    const std::string_view t = trimLine(line);
     if (first) {
       first = false;
       if (t == "IESNA:LM-63-1995") { f.standard = "LM-63-1995"; continue; }
@@ -139,8 +134,8 @@ IesFile parseIes(std::string_view text, const std::string& path) {
       f.standard = "LM-63-1986";
     }
     if (t.substr(0, 5) == "TILT=" || t.substr(0, 5) == "TILT ") {
-      std::string_view v = trim(t.substr(5));
-      if (!v.empty() && v.front() == '=') v = trim(v.substr(1));
+      std::string_view v = trimLine(t.substr(5));
+      if (!v.empty() && v.front() == '=') v = trimLine(v.substr(1));
       tiltValue = std::string(v);
       tiltLine = rd.line();
       tilt = true;
@@ -150,7 +145,7 @@ IesFile parseIes(std::string_view text, const std::string& path) {
       const size_t close = t.find(']');
       if (close == std::string_view::npos)
         rd.fail(rd.line(), fmt::format("keyword line '{}' has no closing ']'", std::string(t)));
-      f.keywords.emplace_back(std::string(t.substr(1, close - 1)), std::string(trim(t.substr(close + 1))));
+      f.keywords.emplace_back(std::string(t.substr(1, close - 1)), std::string(trimLine(t.substr(close + 1))));
     } else if (!t.empty()) {
       f.keywords.emplace_back("", std::string(t));  // a label line (LM-63-1986 style)
     }
@@ -216,14 +211,13 @@ IesFile parseIes(std::string_view text, const std::string& path) {
 }
 
 IesFile loadIes(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(fmt::format("{}: cannot read the IES file: it is a directory", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the IES file: {}", path, std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(fmt::format("{}: cannot read the IES file: read error", path));
-  return parseIes(ss.str(), path);
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw std::runtime_error(fmt::format("{}: cannot read the IES file: {}", path, e.what()));
+  }
+  return parseIes(text, path);
 }
 
 }  // namespace spectral

@@ -25,6 +25,7 @@
 #include "../core/wavelength_counts.h"
 #include "integrator_factory.h"
 #include "sampler.h"
+#include "spectral/scene/scene_loader.h"
 
 namespace spectral {
 
@@ -117,8 +118,9 @@ std::string unsupportedCount(int n) {
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), opt_(options) {
   if (!isSupportedWavelengthCount(opt_.wavelengths)) throw std::invalid_argument(unsupportedCount(opt_.wavelengths));
   if (opt_.spp < 1) throw std::invalid_argument(fmt::format("render: spp must be at least 1, got {}", opt_.spp));
-  if (opt_.threads < 0)
-    throw std::invalid_argument(fmt::format("render: threads must be 0 (all) or positive, got {}", opt_.threads));
+  if (opt_.threads < 0 || opt_.threads > kMaxThreads)
+    throw std::invalid_argument(
+        fmt::format("render: threads must be 0 (all) or 1 to {}, got {}", kMaxThreads, opt_.threads));
   if (opt_.tileSize < 1)
     throw std::invalid_argument(fmt::format("render: tile size must be at least 1, got {}", opt_.tileSize));
   if (opt_.spectralBins < 0)

@@ -101,7 +101,7 @@ struct RenderSettings {
   DispersionMode dispersion = DispersionMode::Split;    // "split" | "hero" at dispersive refractions
 };
 
-// Fog / depth cueing (MODELS.md, "Basic models"): I = k·I_o + (1 − k)·I_N, k = k_max up to
+// Fog / depth cueing (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N, k = k_max up to
 // the near distance, k_min from the far distance on, linear in between (OpenGL's GL_LINEAR).
 struct Fog {
   Spectrum color = Spectrum::constant(0.0f);  // I_N(λ)

@@ -1,14 +1,13 @@
 #include "scene_loader.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
+#include "../color/colorimetry.h"
 #include "../color/rgb_colorspace.h"
+#include "../core/input_file.h"
+#include "json_document.h"
 #include "json_locator.h"
 #include "render_algorithm_keys.h"
 #include "json_reader.h"
@@ -127,8 +126,18 @@ class Builder {
   Camera camera(const Json& j, const std::string& p) {
     const ObjectReader r(j, p, "the camera", {"position", "look_at", "up", "fov", "resolution"});
     Camera c;
-    if (const auto* v = r.find("position")) c.position = readVec3(*v, r.path("position"));
-    if (const auto* v = r.find("look_at")) c.lookAt = readVec3(*v, r.path("look_at"));
+    // Embree takes rays whose origin lies within ±1.844e18 (its FLT_LARGE) and aborts on others.
+    auto cameraPoint = [&](const char* key, Vec3& out) {
+      if (const auto* v = r.find(key)) {
+        out = readVec3(*v, r.path(key));
+        for (int i = 0; i < 3; ++i)
+          if (!(std::fabs(out[i]) <= kMaxCameraCoordinate))
+            failAt(r.path(key), fmt::format("coordinate {} is beyond the ray tracer's range; expected |x|, |y|, |z| ≤ {:g}",
+                                            v->dump(), kMaxCameraCoordinate));
+      }
+    };
+    cameraPoint("position", c.position);
+    cameraPoint("look_at", c.lookAt);
     if (const auto* v = r.find("up")) c.up = readDirection(*v, r.path("up"));
     if (const auto* v = r.find("fov")) {
       c.fovDeg = readFloat(*v, r.path("fov"));
@@ -144,10 +153,16 @@ class Builder {
       if (static_cast<long long>(c.width) * c.height > kMaxImagePixels)
         failAt(rp, fmt::format("{} × {} pixels is more than the limit of 2^28 = {} pixels", c.width, c.height, kMaxImagePixels));
     }
-    const Vec3 dir = c.lookAt - c.position;
-    if (!(dir.length() > 0.0f))
+    // In double: a direction of length above ~1.8e19 has a squared length beyond float, and its
+    // float normalisation would be the zero vector.
+    const Imath::V3d dir = Imath::V3d(c.lookAt) - Imath::V3d(c.position);
+    if (!(dir.length() > 0.0))
       failAt(r.has("look_at") ? r.path("look_at") : p, "the camera's look_at must differ from its position");
-    if (!((dir.normalized() % c.up.normalized()).length() > 1e-6f))
+    if (!std::isfinite(static_cast<float>(dir.length())))
+      failAt(r.has("look_at") ? r.path("look_at") : p,
+             fmt::format("the camera's look_at is {:g} away from its position, beyond the float range; expected a "
+                         "distance below 3.4e38", dir.length()));
+    if (!((dir.normalized() % Imath::V3d(c.up).normalized()).length() > 1e-6))
       failAt(r.has("up") ? r.path("up") : p, "the camera's up vector must not be parallel to the viewing direction");
     return c;
   }
@@ -341,9 +356,6 @@ class Builder {
             if (r.has(k)) failAt(r.path(k), fmt::format("a mesh takes either \"file\" or inline data, not both ('{}')", k), true);
           const std::string rel = readString(*f, r.path("file"));
           const std::filesystem::path fp = std::filesystem::path(baseDir_) / rel;
-          std::error_code ec;
-          if (std::filesystem::is_directory(fp, ec))
-            failAt(r.path("file"), fmt::format("cannot read OBJ file '{}': it is a directory", fp.string()));
           try {
             const TriangleMesh m = loadObjMesh(fp.string());
             sh.positions = m.positions;
@@ -390,7 +402,18 @@ class Builder {
     if (const auto* v = r.find("observer")) {
       rs.observer = readChoice(*v, r.path("observer"), {"1931", "1964"}) == 0 ? Observer::CIE1931_2deg : Observer::CIE1964_10deg;
     }
-    if (const auto* v = r.find("white")) rs.white = spectra_.parse(*v, r.path("white"), RgbSpectrumKind::Illuminant);
+    if (const auto* v = r.find("white")) {
+      rs.white = spectra_.parse(*v, r.path("white"), RgbSpectrumKind::Illuminant);
+      // Its chromaticity is what images are adapted from: without luminance it has none. Checked
+      // for both observers, since the command line may choose the other.
+      for (const Observer o : {Observer::CIE1931_2deg, Observer::CIE1964_10deg}) {
+        try {
+          (void)whiteXyz(*rs.white, o);
+        } catch (const std::invalid_argument& e) {
+          failAt(r.path("white"), fmt::format("expected a white with a luminance above 0: {}", e.what()));
+        }
+      }
+    }
     if (const auto* v = r.find("adaptation")) {
       static const AdaptationMethod methods[] = {AdaptationMethod::Bradford, AdaptationMethod::CAT16, AdaptationMethod::None};
       rs.adaptation = methods[readChoice(*v, r.path("adaptation"), {"bradford", "cat16", "none"})];
@@ -419,50 +442,59 @@ std::string syntaxMessage(const std::string& what) {
   return close != std::string::npos ? what.substr(close + 2) : what;
 }
 
+// The JSON problem that stopped the parse, as a SceneError.
+[[noreturn]] void throwJsonProblem(const JsonDocument& doc, const JsonProblem& p, const std::string& path) {
+  const TextPosition pos = positionOfOffset(doc.text(), p.offset);
+  switch (p.kind) {
+    case JsonProblem::Kind::Overflow:
+      throw SceneError(path, pos.line, pos.column, p.pointer,
+                       fmt::format("number {} is out of range; expected a finite number", p.message));
+    case JsonProblem::Kind::NulByte:
+      throw SceneError(path, pos.line, pos.column, "",
+                       "JSON syntax error: unexpected NUL byte (0x00); a JSON text cannot contain one");
+    case JsonProblem::Kind::TooDeep:
+      throw SceneError(path, pos.line, pos.column, p.pointer,
+                       fmt::format("arrays and objects nested more than {} deep; no part of a scene needs that many",
+                                   kMaxJsonDepth));
+    case JsonProblem::Kind::Syntax: break;
+  }
+  const std::string m = syntaxMessage(p.message);
+  throw SceneError(path, pos.line, pos.column, "", m.rfind("syntax error ", 0) == 0 ? "JSON " + m : "JSON syntax error: " + m);
+}
+
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::string& path) {
-  const JsonLocator locator(text);
-  Json root;
-  try {
-    root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    const size_t off = e.byte > 0 ? e.byte - 1 : 0;
-    const TextPosition pos = positionOfOffset(text, off);
-    const std::string m = syntaxMessage(e.what());
-    throw SceneError(path, pos.line, pos.column, "",
-                     m.rfind("syntax error ", 0) == 0 ? "JSON " + m : "JSON syntax error: " + m);
-  } catch (const Json::out_of_range& e) {
-    if (const auto n = locator.firstOverflowingNumber())
-      throw SceneError(path, n->position.line, n->position.column, n->pointer,
-                       fmt::format("number {} is out of range; expected a finite number", n->literal));
-    throw SceneError(path, 0, 0, "", e.what());
-  } catch (const Json::exception& e) {
-    throw SceneError(path, 0, 0, "", fmt::format("cannot parse the scene: {}", e.what()));
-  }
-  if (const auto d = locator.firstDuplicateKey()) {
+  if (text.size() > kMaxInputFileBytes)
+    throw SceneError(path, 0, 0, "", fmt::format("the scene is larger than {} MiB, the limit for a scene file", kMaxInputFileBytes >> 20));
+  const JsonDocument doc = JsonDocument::parse(text, kMaxJsonDepth);
+  if (const auto& p = doc.problem()) throwJsonProblem(doc, *p, path);
+  if (const auto& d = doc.firstDuplicateKey()) {
     const auto slash = d->pointer.rfind('/');
     throw SceneError(path, d->position.line, d->position.column, d->pointer,
                      fmt::format("duplicate key '{}'; each key may appear once in an object", d->pointer.substr(slash + 1)));
   }
+  Scene scene;
   try {
-    Builder b(root, path);
-    return b.build(path);
+    Builder b(doc.root(), path);
+    scene = b.build(path);
   } catch (const JsonPathError& e) {
-    const auto loc = locator.locate(e.pointer(), e.atKey() ? JsonLocator::Part::Key : JsonLocator::Part::Value);
+    const auto loc = doc.locate(e.pointer(), e.atKey() ? JsonLocator::Part::Key : JsonLocator::Part::Value);
     throw SceneError(path, loc.position.line, loc.position.column, e.pointer(), e.message());
   }
+  // The builder descends far less than kMaxJsonDepth levels, so what was cut off cannot have
+  // changed its verdict: its errors (an unknown key above the deep part, say) come first.
+  if (const auto& d = doc.tooDeep()) throwJsonProblem(doc, *d, path);
+  return scene;
 }
 
 Scene loadScene(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "", "cannot read the scene file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, 0, "", fmt::format("cannot read the scene file: {}", std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SceneError(path, 0, 0, "", "cannot read the scene file: read error");
-  const std::string text = ss.str();
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw SceneError(path, 0, 0, "", fmt::format("cannot read the scene file: {}", e.what()));
+  }
   return parseScene(text, path);
 }
 
