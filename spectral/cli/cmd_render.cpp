@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "../core/wavelength_counts.h"
 #include "commands.h"
 #include "spectral/color/colorimetry.h"
 #include "spectral/io/atomic_write.h"
@@ -176,8 +177,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--spectral-exr", args->spectralExr, "spectral EXR (Fichet et al. 2021 layout)");
   cmd->add_option("--spectral-bins", args->spectralBins, "radiance bins of the spectral EXR over 360-830 nm")
       ->check(CLI::Range(1, 471));
-  cmd->add_option("--wavelengths", args->wavelengths, "wavelengths per ray: 4, 8 or 16")
-      ->check(CLI::IsMember({4, 8, 16}));
+  cmd->add_option("--wavelengths", args->wavelengths, "wavelengths per ray: " + supportedWavelengthCountsText())
+      ->check(CLI::IsMember(std::vector<int>(kSupportedWavelengthCounts.begin(), kSupportedWavelengthCounts.end())));
   cmd->add_option("--spp", args->spp, "samples per pixel")->check(CLI::Range(1, kMaxSpp));
   cmd->add_option("--seed", args->seed, "random seed, 0 to 4294967295 (same seed, same image, whatever the threads)")
       ->check(CLI::Validator(

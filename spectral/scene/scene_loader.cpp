@@ -12,6 +12,7 @@
 #include "render_algorithm_keys.h"
 #include "json_reader.h"
 #include "obj_mesh.h"
+#include "../core/wavelength_counts.h"
 #include "part_parsers.h"
 #include "spectrum_json.h"
 #include "suggest.h"
@@ -382,7 +383,8 @@ class Builder {
     RenderSettings rs;
     if (const auto* v = r.find("wavelengths")) {
       const long long n = readInteger(*v, r.path("wavelengths"), 1, 1024);
-      if (n != 4 && n != 8 && n != 16) failAt(r.path("wavelengths"), fmt::format("expected 4, 8 or 16 wavelengths, found {}", n));
+      if (!isSupportedWavelengthCount(n))
+        failAt(r.path("wavelengths"), fmt::format("expected {} wavelengths, found {}", supportedWavelengthCountsText(), n));
       rs.wavelengths = static_cast<int>(n);
     }
     if (const auto* v = r.find("spp")) rs.spp = static_cast<int>(readInteger(*v, r.path("spp"), 1, kMaxSpp));
