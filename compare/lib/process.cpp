@@ -32,10 +32,6 @@ std::string findOnPath(const std::string& program) {
   return "";
 }
 
-namespace {
-
-// The program to execute: a name with a slash is a path, relative to the current folder (not to
-// the child's working folder), made absolute here; any other name is looked up on PATH.
 std::string resolveProgram(const std::string& program) {
   if (program.empty()) throw std::runtime_error("cannot run '': no program given");
   if (program.find('/') == std::string::npos) {
@@ -55,8 +51,6 @@ std::string resolveProgram(const std::string& program) {
     throw std::runtime_error("cannot run '" + program + "': not an executable file");
   return exe;
 }
-
-}  // namespace
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workingDir,
                          double timeoutSeconds) {

@@ -20,6 +20,11 @@ struct ProcessResult {
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workingDir,
                          double timeoutSeconds);
 
+// The program runProcess would execute: a name with a slash is a path relative to the current
+// folder, made absolute; any other name is looked up on PATH. Throws std::runtime_error naming
+// it: "no such file", "not found on PATH (is it installed?)", a folder, not executable.
+std::string resolveProgram(const std::string& program);
+
 // The full path of `program` found on PATH, or "" when it is not there.
 std::string findOnPath(const std::string& program);
 

@@ -69,6 +69,9 @@ RgbImage toRgbImage(const ImageBuffer& buf) {
 
 SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOptions& opt) {
   const Scene scene = loadScene(scenePath.string());
+  // A missing POV-Ray fails now, before anything is rendered or written; relative to the
+  // current folder, not to the work folder POV-Ray runs in.
+  const std::string povray = resolveProgram(opt.povray);
   const std::string stem = scenePath.stem().string();
   const CompareBlock cb = readCompareBlock(scene.compareJson, scenePath.string());
   const Agreement& agreement = cb.agreement;
@@ -109,7 +112,7 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   const fs::path povFile = work / "scene.pov";
   writeFileAtomically(povFile, pov.sdl);
   writePovImages(pov, work);
-  std::vector<std::string> argv{opt.povray, "-D", "-V", "+FE", "+Opov.exr", "+Iscene.pov"};
+  std::vector<std::string> argv{povray, "-D", "-V", "+FE", "+Opov.exr", "+Iscene.pov"};
   argv.insert(argv.end(), pov.renderArgs.begin(), pov.renderArgs.end());
   if (opt.threads > 0) argv.push_back(fmt::format("+WT{}", opt.threads));
   const ProcessResult pr = runProcess(argv, work.string(), opt.povTimeoutSeconds);

@@ -315,6 +315,13 @@ std::vector<Case> catalogue() {
   c.push_back(cmp("CompareTimeoutNan", "run scene.json -o out --pov-timeout nan", 2, "--pov-timeout[^\\n]*positive"));
   c.push_back(cmp("CompareThreadsAboveMaximum", "run scene.json -o out --threads 5000", 2, "--threads"));
   c.push_back(cmp("CompareSppNegative", "run scene.json -o out --spp -3", 2, "--spp"));
+  c.push_back(cmp("CompareProgramNoSuchFile", "run scene.json -o out --povray /no/such/povray", 1,
+                  "cannot run '/no/such/povray': no such file"));
+  c.push_back(cmp("CompareProgramIsAFolder", "run scene.json -o out --povray ./", 1, "cannot run '\\./': it is a folder"));
+  c.push_back(cmp("CompareProgramNotExecutable", "run scene.json -o out --povray ./scene.json", 1,
+                  "cannot run '\\./scene\\.json': not an executable file"));
+  c.push_back(cmp("CompareProgramNotOnPath", "run scene.json -o out --povray no-such-povray-xyz", 1,
+                  "cannot run 'no-such-povray-xyz': not found on PATH"));
   c.push_back(cmp("CompareSceneMissing", "run nowhere.json -o out", 2, "nowhere\\.json"));
   c.push_back(cmp("CompareSuiteNotAFolder", "suite scene.json -o out", 2, "scene\\.json"));
   c.push_back(cmp("CompareTranslateBadScene", "translate bad.json", 1, "bad\\.json:[0-9]+:[0-9]+: at /render/spp",

@@ -16,7 +16,10 @@ namespace robustness {
 
 namespace fs = std::filesystem;
 
-inline const std::string kSpectral = std::string(SPECTRAL_BINARY_DIR) + "/bin/spectral";
+// $ROBUSTNESS_SPECTRAL runs the tests on another build of `spectral` (e.g. to see them fail on
+// the code before a fix); by default the one built beside the tests.
+inline const std::string kSpectral = std::getenv("ROBUSTNESS_SPECTRAL") ? std::getenv("ROBUSTNESS_SPECTRAL")
+                                                                        : std::string(SPECTRAL_BINARY_DIR) + "/bin/spectral";
 inline const std::string kCompare = std::string(SPECTRAL_BINARY_DIR) + "/bin/compare";
 
 inline std::string readBytes(const fs::path& p) {
@@ -44,18 +47,21 @@ inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
 
 struct RunResult {
   int status = -1;  // exit status; -1 when the program did not exit normally
-  std::string err;
+  std::string err, out;
 };
 
-// Runs "program args" through the shell in folder cwd; stderr is captured in errFile (outside cwd).
+// Runs "program args" through the shell in folder cwd (killed after 120 s); stderr is captured in
+// errFile and stdout beside it in errFile + ".out" (give a path outside cwd).
 inline RunResult runIn(const fs::path& cwd, const std::string& program, const std::string& args,
                        const fs::path& errFile) {
+  const fs::path outFile = errFile.string() + ".out";
   const std::string cmd = "cd '" + cwd.string() + "' && timeout -s KILL 120 '" + program + "' " + args +
-                          " </dev/null >/dev/null 2>'" + errFile.string() + "'";
+                          " </dev/null >'" + outFile.string() + "' 2>'" + errFile.string() + "'";
   const int st = std::system(cmd.c_str());
   RunResult r;
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   r.err = readBytes(errFile);
+  r.out = readBytes(outFile);
   return r;
 }
 

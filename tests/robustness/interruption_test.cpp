@@ -6,8 +6,8 @@
 // renames. So after any SIGINT/SIGTERM the folder holds no temporary, and the set of outputs is
 // either entirely the previous run's or entirely the new run's, byte for byte. Each trial asserts
 // exactly that, and that the process ends within a bounded wait. The moments are drawn from a fixed
-// seed over 0–110 % of the measured duration of an uninterrupted run (so some trials land after
-// the end: the set is then the new one), alternating the two signals.
+// seed over the measured duration of an uninterrupted run (a trial that lands after the end, or
+// during the renames, whose signal is held, has the new set), alternating the two signals.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <map>
@@ -98,20 +99,23 @@ TEST(Interruption, OutputsAreAllPreviousOrAllNewAndNoTemporaryRemains) {
   pid_t pid = start(dir, argvFor(2));
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(waitFor(pid, std::chrono::seconds(60), &status));
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double first = std::chrono::duration<double>(Clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
   const auto fresh = outputsIn(dir);
-  // The previous run's outputs (seed 1): different bytes for every file.
+  // The previous run's outputs (seed 1): different bytes for every file. The shorter of the two
+  // runs sets the range of the moments (the first may pay for a cold cache).
+  const auto t1 = Clock::now();
   pid = start(dir, argvFor(1));
   ASSERT_TRUE(waitFor(pid, std::chrono::seconds(60), &status));
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const double seconds = std::min(first, std::chrono::duration<double>(Clock::now() - t1).count());
   const auto previous = outputsIn(dir);
   for (const auto& o : kOutputs) ASSERT_NE(previous.at(o), fresh.at(o)) << o;
 
   std::mt19937 rng(20240611);
-  std::uniform_real_distribution<double> moment(0.0, 1.1 * seconds);
+  std::uniform_real_distribution<double> moment(0.0, seconds);
   const int trials = 20;
-  int keptPrevious = 0, gotNew = 0;
+  int keptPrevious = 0, gotNew = 0, finished = 0;
   for (int t = 0; t < trials; ++t) {
     for (const auto& o : kOutputs) writeBytes(dir / o, previous.at(o));
     const int sig = t % 2 == 0 ? SIGINT : SIGTERM;
@@ -126,6 +130,7 @@ TEST(Interruption, OutputsAreAllPreviousOrAllNewAndNoTemporaryRemains) {
     EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == sig) || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
         << "trial " << t << ": status " << status;
 
+    if (WIFEXITED(status)) ++finished;
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
     EXPECT_EQ(names.size(), kOutputs.size() + 1) << "trial " << t << " (" << strsignal(sig) << " after " << delay
@@ -140,8 +145,8 @@ TEST(Interruption, OutputsAreAllPreviousOrAllNewAndNoTemporaryRemains) {
       ADD_FAILURE() << "trial " << t << " (" << strsignal(sig) << " after " << delay << " s): a mixed set: " << which;
     }
   }
-  std::printf("%d trials, run %.2f s: %d kept the previous set, %d have the new set\n", trials, seconds, keptPrevious,
-              gotNew);
+  std::printf("%d trials, run %.2f s: %d kept the previous set, %d have the new set (%d had finished before the signal)\n",
+              trials, seconds, keptPrevious, gotNew, finished);
   if (!HasFailure()) fs::remove_all(dir);
 }
 
