@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <poll.h>
+#include <pthread.h>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -73,10 +74,19 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   args.push_back(nullptr);
 
   const auto t0 = std::chrono::steady_clock::now();
+  // The signals stay blocked across fork until the child has reset their handlers: the parent's
+  // (which remove the parent's temporaries, signal_cleanup.h) must never run in the child.
+  sigset_t block, saved;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+  pthread_sigmask(SIG_BLOCK, &block, &saved);
   const pid_t pid = fork();
+  if (pid != 0) pthread_sigmask(SIG_SETMASK, &saved, nullptr);
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
     // Child: only async-signal-safe calls from here on.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) signal(sig, SIG_DFL);
+    sigprocmask(SIG_SETMASK, &saved, nullptr);  // (the child has one thread: sigprocmask is safe)
     setpgid(0, 0);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
