@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/Dependencies.cmake)
+include(cmake/Sanitize.cmake)
 
 # Warnings for our own code only; third-party headers are system includes.
 add_library(project_warnings INTERFACE)
@@ -22,3 +23,6 @@ add_subdirectory(compare)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(SPECTRAL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
