@@ -22,7 +22,9 @@ add_subdirectory(compare)
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT SPECTRAL_SANITIZE AND NOT SPECTRAL_FUZZ)  # timings of instrumented code mean nothing
+  add_subdirectory(bench)
+endif()
 if(SPECTRAL_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -95,6 +96,7 @@ class Reader {
   }
   int lastTokenLine() const { return lastTokenLine_; }
   bool atEnd() const { return next_ >= tokens_.size(); }
+  size_t remaining() const { return tokens_.size() - next_; }
   const Token& peek() const { return tokens_[next_]; }
 
  private:
@@ -192,7 +194,8 @@ IesFile parseIes(std::string_view text, const std::string& path) {
     f.horizontal.push_back(rd.number(fmt::format("horizontal angle {} of {}", i + 1, nh)));
     hLines.push_back(rd.lastTokenLine());
   }
-  f.candela.reserve(static_cast<size_t>(nv * nh));
+  // Never more than the file holds: the counts alone (up to 10^10 values) must not allocate.
+  f.candela.reserve(std::min(static_cast<size_t>(nv * nh), rd.remaining()));
   for (long long h = 0; h < nh; ++h)
     for (long long v = 0; v < nv; ++v) {
       f.candela.push_back(rd.number(fmt::format("the candela value for horizontal angle {} and vertical angle {} "

@@ -10,4 +10,7 @@ foreach(_t ${_fuzz_targets})
   target_compile_definitions(fuzz_${_t} PRIVATE SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(fuzzers fuzz_${_t})
 endforeach()
-target_link_libraries(fuzz_image_metrics PRIVATE compare_lib)
+# The metrics' two sources only, not compare_lib (which would pull the renderer into the fuzz tree).
+target_sources(fuzz_image_metrics PRIVATE ${PROJECT_SOURCE_DIR}/compare/lib/image_metrics.cpp
+               ${PROJECT_SOURCE_DIR}/compare/lib/delta_e2000.cpp)
+target_link_libraries(fuzz_image_metrics PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
