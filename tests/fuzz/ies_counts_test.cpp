@@ -25,7 +25,7 @@ TEST(IesCounts, HugeCountsWithoutValuesAreAnErrorNotAnAllocation) {
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("huge.ies:6:"), std::string::npos) << m;  // the end of the file, after line 5
+    EXPECT_NE(m.find("huge.ies:8:"), std::string::npos) << m;  // the end of the file: after its 7 lines
     EXPECT_NE(m.find("unexpected end of file"), std::string::npos) << m;
   }
   // bad_alloc (from reserving 80 GB) is not a runtime_error and fails the test above.
