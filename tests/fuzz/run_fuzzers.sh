@@ -55,7 +55,7 @@ for t in "${targets[@]}"; do
   # shellcheck disable=SC2046  # seeds: a list of folders
   if "$exe" "${args[@]}" "$out" $(seeds "$t") >"$log" 2>&1; then r=0; else r=$?; fi
   found=$(find "$art" -type f | wc -l)
-  echo "fuzz_$t: exit $r, $(grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$log" | tail -n 1), findings in $art: $found"
+  echo "fuzz_$t: exit $r, $(grep -E '^stat::number_of_executed_units|^#[0-9]+' "$log" | tail -n 1), findings in $art: $found"
   if ((r != 0 || found != 0)); then status=1; tail -n 30 "$log"; fi
 done
 exit $status
