@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/Dependencies.cmake)
+include(cmake/Sanitize.cmake)
 
 # Warnings for our own code only; third-party headers are system includes.
 add_library(project_warnings INTERFACE)
@@ -21,4 +22,9 @@ add_subdirectory(compare)
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT SPECTRAL_SANITIZE AND NOT SPECTRAL_FUZZ)  # timings of instrumented code mean nothing
+  add_subdirectory(bench)
+endif()
+if(SPECTRAL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
