@@ -134,6 +134,7 @@ TEST(HostileInput, ScenesAndTheirFilesMustBeRegularAndBounded) {
   } catch (const SceneError& e) {
     EXPECT_TRUE(contains(e.message(), "larger than 256 MiB")) << e.what();
   }
+  std::filesystem::remove(big);
   // Files named by the scene: CSV, OBJ, IES, texture, each refusing /dev/zero at its key.
   struct Case {
     std::string body, pointer, part;
