@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "spectral/cli/run_app.h"
 #include "compare/lib/html_report.h"
 #include "compare/lib/text_files.h"
 #include "compare/lib/image_metrics.h"
@@ -161,27 +162,6 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "compare 0.1.0");
   spectral::compare::cli::registerCommands(app);
-  // CLI11 reports a misspelt command only as "A subcommand is required": name it, and the commands.
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string known;
-    bool found = false;
-    for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {
-      known += (known.empty() ? "" : ", ") + c->get_name();
-      found |= c->get_name() == argv[1];
-    }
-    if (!found) {
-      std::fprintf(stderr, "%s: unknown command '%s' (expected one of: %s)\n", "compare", argv[1], known.c_str());
-      return 2;
-    }
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "compare: error: %s\n", e.what());
-    return 1;
-  }
+  if (const auto status = spectral::cli::runApp(app, "compare", argc, argv)) return *status;
   return spectral::compare::cli::gExitCode;
 }

@@ -1,4 +1,4 @@
-// `spectral ior`: the built program's valid ranges and wavelength limits (issue 9).
+// `spectral ior`: the built program's valid ranges and wavelength limits.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,35 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/run_program.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using spectral::test::Outcome;
 
 const std::string kProgram = std::string(SPECTRAL_BINARY_DIR) + "/bin/spectral";
 
-Outcome run(const std::string& args) {
-  Outcome r;
-  const fs::path errFile = fs::temp_directory_path() / ("spectral_cli_ior_" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = kProgram + " ior " + args + " 2>" + errFile.string();
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  fs::remove(errFile);
-  return r;
-}
+Outcome run(const std::string& args) { return spectral::test::runProgram(kProgram + " ior " + args); }
 
 class CliIor : public ::testing::Test {
  protected:

@@ -152,7 +152,7 @@ TEST(RgbToSpectrum, RoundTripRec709Grid) {
   RecordProperty("max_error", std::to_string(g.maxError));
   RecordProperty("worst_rgb", str(g.worst));
   report("lin_rec709 16^3 round trip (0.1 nm integration)", g);
-  EXPECT_LE(g.maxError, 1e-3) << "worst colour " << str(g.worst);  // tolerance: issue 2
+  EXPECT_LE(g.maxError, 1e-3) << "worst colour " << str(g.worst);  // tolerance: the lift's round-trip target, 1e-3
 }
 
 // Dark colours keep their hue: an 8³ grid scaled to 1e-3 comes back within 1e-3 of its largest
@@ -213,7 +213,7 @@ TEST(RgbToSpectrum, RoundTripAcescgGrid) {
   report("acescg 16^3 round trip, whole cube", all);
   report("acescg 16^3 round trip, colours inside the sRGB cube", inSrgb);
   EXPECT_GT(inSrgb.count, 1000);  // the check covers a good part of the grid
-  EXPECT_LE(inSrgb.maxError, 1e-3) << "worst colour " << str(inSrgb.worst);  // tolerance: issue 2
+  EXPECT_LE(inSrgb.maxError, 1e-3) << "worst colour " << str(inSrgb.worst);  // tolerance: the lift's round-trip target, 1e-3
   // Everything else comes back as close as a bounded reflectance allows; the fraction beyond 1e-3
   // guards against the optimiser losing colours it could reach (measured: ~1000 of 4096).
   EXPECT_LT(all.beyond, 1200);

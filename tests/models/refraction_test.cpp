@@ -86,7 +86,7 @@ TEST(Refraction, PerWavelengthMaskMarksTotallyReflectedWavelengths) {
 
 // A 60° N-BK7 prism traced with refract() (two refractions per ray, incidence scanned in 0.001°
 // steps): the minimum deviation per wavelength matches δ_min = 2·asin(n(λ)·sin(A/2)) − A within
-// 0.05° (issue 3). The scan step bounds the position error of the minimum; the deviation is
+// 0.05°. The scan step bounds the position error of the minimum; the deviation is
 // quadratic there, so the measured minimum is within ~1e-6° of the true one.
 TEST(Refraction, PrismMinimumDeviationFollowsDispersion) {
   const Ior bk7 = namedIor("N-BK7");

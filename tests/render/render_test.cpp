@@ -175,7 +175,7 @@ TEST(Render, RejectsBadOptionsAndUnsupportedModels) {
   o.spp = 0;
   EXPECT_THROW(Renderer(s, o), std::invalid_argument);
   o.spp = 1;
-  // Since issue 3 every local model is evaluated: none is rejected any more.
+  // Every local model is evaluated: none is rejected.
   for (const LocalModel& m : {LocalModel{LambertModel{}}, LocalModel{PhongModel{}}, LocalModel{BlinnPhongModel{}},
                               LocalModel{BlinnModel{}}, LocalModel{OpenGLModel{}}}) {
     Scene t = exampleScene();

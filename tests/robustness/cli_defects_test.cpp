@@ -1,4 +1,4 @@
-// Regression tests of issue 9's defects, each on the built program: --threads bound, overflow to
+// Regression tests of the defects a hostile test found, each on the built program: --threads bound, overflow to
 // NaN, a failed run destroying the previous output, --seed range, a camera far away, and the
 // compare tool's POV-Ray program, time limit and missing image.
 #include <gtest/gtest.h>

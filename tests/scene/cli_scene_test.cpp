@@ -1,5 +1,5 @@
 // Every command that loads a scene (spectral render, spectral info, compare run, compare
-// translate) on the hostile scenes of issue 9: a located error on stderr, exit 1, no output file,
+// translate) on hostile scenes: a located error on stderr, exit 1, no output file,
 // and no crash (a crash would give a signal, not exit 1) or hang (each run has a time limit).
 #include <gtest/gtest.h>
 #include <sys/wait.h>

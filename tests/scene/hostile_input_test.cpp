@@ -1,4 +1,4 @@
-// Regression tests for the defects a hostile test found in the scene parser (issue 9): each input
+// Regression tests for the defects a hostile test found in the scene parser: each input
 // must give a located error (file, line, column, JSON path where there is one), never a crash, a
 // hang or a silent acceptance.
 #include <gtest/gtest.h>
@@ -60,20 +60,25 @@ TEST(HostileInput, DeepJsonNesting) {
   EXPECT_EQ(e.column(), 100001) << e.what();  // the end, where the input stops
   EXPECT_TRUE(contains(e.message(), "JSON syntax error")) << e.what();
 
-  // The compare block takes any object (the renderer does not read it): the depth limit is what
-  // stops a deep one, at the first array past the limit.
+  // Every part of a scene is read by a reader that checks its type, so a deep value meets a
+  // located error of that reader (here: the compare block has no key "x"), never a crash.
   const std::string deep = R"({"compare": {"x": )" + std::string(100000, '[') + std::string(100000, ']') + "}}";
   e = sceneError(deep);
-  std::string pointer = "/compare/x";
-  for (size_t i = 2; i < kMaxJsonDepth; ++i) pointer += "/0";
-  EXPECT_EQ(e.jsonPath(), pointer) << e.what();
+  EXPECT_EQ(e.jsonPath(), "/compare/x") << e.what();
   EXPECT_EQ(e.line(), 1);
-  EXPECT_EQ(e.column(), static_cast<int>(std::string(R"({"compare": {"x": )").size() + kMaxJsonDepth - 2 + 1));
-  EXPECT_TRUE(contains(e.message(), "nested more than 64 deep")) << e.what();
 
-  // 64 levels are fine.
-  std::string atLimit = R"({"compare": {"x": )" + std::string(kMaxJsonDepth - 2, '[') + std::string(kMaxJsonDepth - 2, ']') + "}}";
-  EXPECT_NO_THROW((void)parseScene(atLimit, "limit.json"));
+  // The limit itself, on the one parse: the first array past it, where it starts.
+  const std::string text = R"({"x": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const JsonDocument doc = JsonDocument::parse(text, kMaxJsonDepth);
+  ASSERT_FALSE(doc.problem().has_value());
+  ASSERT_TRUE(doc.tooDeep().has_value());
+  std::string pointer = "/x";  // the root is level 1, /x level 2, the cut-off array level 65
+  for (size_t i = 1; i < kMaxJsonDepth; ++i) pointer += "/0";
+  EXPECT_EQ(doc.tooDeep()->pointer, pointer);
+  EXPECT_EQ(doc.tooDeep()->offset, std::string(R"({"x": )").size() + kMaxJsonDepth - 1);
+  // At the limit nothing is cut.
+  const std::string atLimit = R"({"x": )" + std::string(kMaxJsonDepth - 1, '[') + std::string(kMaxJsonDepth - 1, ']') + "}";
+  EXPECT_FALSE(JsonDocument::parse(atLimit, kMaxJsonDepth).tooDeep().has_value());
 }
 
 // Defect 7: nlohmann takes NUL for the end of the input: text after it was ignored, and one
@@ -189,7 +194,7 @@ TEST(HostileInput, ObjNumbersMustBeFinite) {
   const int lines[] = {1, 2, 3, 1};
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(bad[i]);
-    const auto p = dir / ("m" + std::to_string(i) + ".obj");
+    const auto p = dir / std::string("m").append(std::to_string(i)).append(".obj");  // not "m" + …: GCC PR 105329
     test::writeFile(p, std::string(bad[i]) + "v 1 0 0\nv 0 1 0\nf 1 2 3\n");
     try {
       (void)loadObjMesh(p.string());

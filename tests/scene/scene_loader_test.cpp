@@ -39,7 +39,7 @@ TEST(SceneLoader, DemoScene) {
   EXPECT_LE(red.kd(650.0f), 1.0f);
   EXPECT_FLOAT_EQ(red.ka(600.0f), red.kd(600.0f));  // same colour written twice
   const Imath::V3d lin = colorSpace("lin_rec709").fromXyz(reflectanceToXyz(red.kd, illuminant("D65")) / 100.0);
-  EXPECT_NEAR(lin.x, 0.5, 1e-3);  // the RGB lift's round-trip target (issue 2)
+  EXPECT_NEAR(lin.x, 0.5, 1e-3);  // the RGB lift's round-trip target (1e-3)
   EXPECT_NEAR(lin.y, 0.1, 1e-3);
   const Material& plane = s.materials[1];
   EXPECT_FLOAT_EQ(plane.kd(500.0f), 0.8f);

@@ -88,7 +88,7 @@ TEST(SpectrumForms, LightFormsShareOneScale) {
 }
 
 TEST(SpectrumForms, RgbReflectanceRoundTrips) {
-  // The lift's own accuracy target (issue 2: round trip within 1e-3 in linear sRGB under D65).
+  // The lift's own accuracy target (round trip within 1e-3 in linear sRGB under D65, RgbToSpectrum tests).
   const Imath::V3d rgb(0.5, 0.1, 0.1);
   const Spectrum s = surface(R"({"rgb": [0.5, 0.1, 0.1]})");
   EXPECT_EQ(s.kind(), Spectrum::Kind::Sigmoid);
