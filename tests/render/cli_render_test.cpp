@@ -11,6 +11,7 @@
 #include <string>
 
 #include "spectral/io/color_pipeline.h"
+#include "tests/support/run_program.h"
 #include "spectral/io/exr_output.h"
 #include "spectral/io/spectral_exr.h"
 #include "spectral/render/renderer.h"
@@ -56,14 +57,9 @@ class CliRender : public ::testing::Test {
 
   Outcome run(const std::string& args) const {
     Outcome r;
-    const std::string errFile = path("stderr.txt");
-    const std::string cmd = kProgram + " render " + args + " 2>" + errFile;
-    const int st = std::system(cmd.c_str());
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream in(errFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    r.err = ss.str();
+    const spectral::test::Outcome o = spectral::test::runProgram(kProgram + " render " + args);
+    r.status = o.status;
+    r.err = o.err;
     return r;
   }
 

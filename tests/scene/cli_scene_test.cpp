@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "tests/support/run_program.h"
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -42,14 +44,9 @@ class CliScene : public ::testing::Test {
   // `timeout` ends a hang (exit 124) well before ctest's own limit.
   Outcome run(const std::string& program, const std::string& args) const {
     Outcome r;
-    const std::string errFile = (dir_ / "stderr.txt").string();
-    const std::string cmd = "timeout 60 " + kBin + program + " " + args + " >/dev/null 2>" + errFile;
-    const int st = std::system(cmd.c_str());
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream in(errFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    r.err = ss.str();
+    const spectral::test::Outcome o = spectral::test::runProgram("timeout 60 " + kBin + program + " " + args);
+    r.status = o.status;
+    r.err = o.err;
     return r;
   }
 
