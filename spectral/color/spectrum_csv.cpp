@@ -91,10 +91,7 @@ Spectrum read(const std::string& path, int column, const std::string* columnName
   Header header;
   bool first = true;
   int lineNo = 0;
-  for (size_t pos = 0; pos < text.size();) {
-    const size_t nl = text.find('\n', pos);
-    std::string_view line = std::string_view(text).substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
-    pos = nl == std::string::npos ? text.size() : nl + 1;
+  for (std::string_view line : lines(text)) {
     ++lineNo;
     if (lineNo == 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // BOM
     line = trim(line);

@@ -24,6 +24,16 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   return out;
 }
 
+std::vector<std::string_view> lines(std::string_view text) {
+  std::vector<std::string_view> out;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t nl = text.find('\n', pos);
+    out.push_back(text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
+  }
+  return out;
+}
+
 bool parseNumber(std::string_view s, double& out, bool allowPlus) {
   if (allowPlus && !s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;

@@ -15,6 +15,10 @@ std::string_view trim(std::string_view s, std::string_view chars = kWhitespace);
 // `s` cut at every `sep`: "a,,b" → {"a", "", "b"}; "" → {""}.
 std::vector<std::string_view> split(std::string_view s, char sep);
 
+// The lines of `text`, cut at '\n' (the '\n' not included; a trailing '\n' gives no empty last
+// line; "" has none): lines(text)[i] is line i + 1 of the file.
+std::vector<std::string_view> lines(std::string_view text);
+
 // The whole of `s` as a finite number (std::from_chars, general format: no spaces; a leading '+'
 // only when `allowPlus`). False, with `out` unspecified, for anything else.
 bool parseNumber(std::string_view s, double& out, bool allowPlus = true);

@@ -19,10 +19,7 @@ namespace {
 // strtod: every number of a v, vn, vt or vp line must be finite, else file:line says which.
 void checkVertexNumbers(const std::string& text, const std::string& path) {
   int lineNo = 0;
-  for (size_t pos = 0; pos < text.size();) {
-    const size_t nl = text.find('\n', pos);
-    std::string_view line = std::string_view(text).substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
-    pos = nl == std::string::npos ? text.size() : nl + 1;
+  for (std::string_view line : lines(text)) {
     ++lineNo;
     line = trim(line.substr(0, line.find('#')));
     if (line.size() < 2 || line[0] != 'v') continue;
