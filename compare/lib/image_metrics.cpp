@@ -1,3 +1,4 @@
+#include "spectral/core/text.h"
 #include "image_metrics.h"
 
 #include <fmt/format.h>
@@ -14,11 +15,6 @@
 
 namespace spectral::compare {
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // sRGB transfer function, encoded → linear (IEC 61966-2-1:1999, §5.2).
 float srgbDecode(float v) {

@@ -1,4 +1,5 @@
 // Spectra to CIE XYZ, chromaticity, CIELAB, luminance and correlated colour temperature.
+#include "../core/text.h"
 #include "colorimetry.h"
 
 #include <fmt/format.h>
@@ -77,12 +78,6 @@ Imath::V3d planckXyz(double kelvin) {
     r.y += v * ok.y[k];
     r.z += v * ok.z[k];
   }
-  return r;
-}
-
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return r;
 }
 

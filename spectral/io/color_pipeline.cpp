@@ -1,3 +1,4 @@
+#include "../core/text.h"
 #include "color_pipeline.h"
 
 #include <OpenColorIO/OpenColorIO.h>
@@ -22,11 +23,6 @@ constexpr const char* kReferenceName = "CIE-XYZ-D65";
 // The reference white: CIE D65 as x, y = 0.3127, 0.3290 (CIE 015:2018 Table 3, rounded as
 // ITU-R BT.709 and the OCIO builtins use it).
 constexpr Chromaticity kD65{0.3127, 0.3290};
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::string joinList(const std::vector<std::string>& v) {
   std::string r;

@@ -1,3 +1,4 @@
+#include "../core/text.h"
 #include "texture_image.h"
 
 #include <OpenImageIO/imageio.h>
@@ -20,10 +21,6 @@ float srgbToLinear(float v) {
 }
 
 namespace {
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 }  // namespace
 
 RgbImage readRgbImage(const std::string& path) {
