@@ -170,7 +170,7 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
   const std::string name = "material '" + m.name + "'";
   const spectral::MaterialOptics& o = m.optics;
   const GlobalAlgorithm algo = scene.render.algorithm;
-  const bool global = algo != GlobalAlgorithm::Local;
+  const bool global = spectral::isGlobalAlgorithm(algo);  // the raster algorithms are local
   const bool transmits = o.transmits();
   const bool mode = transmits && o.transparency != TransparencyMode::None;
   const bool refracts = transmits && !mode && global;

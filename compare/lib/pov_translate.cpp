@@ -125,11 +125,11 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
   }
   o << fmt::format("global_settings {{\n  assumed_gamma 1.0\n  ambient_light {}\n  max_trace_level {}\n  adc_bailout {:.7g}\n{}}}\n",
                    rgb(ambient), std::max(1, scene.render.maxDepth + 1),
-                   scene.render.algorithm == spectral::GlobalAlgorithm::Local ? 1.0 / 255.0 : scene.render.threshold,
+                   !spectral::isGlobalAlgorithm(scene.render.algorithm) ? 1.0 / 255.0 : scene.render.threshold,
                    radiosity);
   o << "background { rgb 0 }\n";
   o << cameraBlock(scene.camera, t.fidelity);
-  if (scene.render.algorithm != spectral::GlobalAlgorithm::Local)
+  if (spectral::isGlobalAlgorithm(scene.render.algorithm))  // a raster algorithm is local: no ray tree
     t.fidelity.add(fmt::format("{} ray tree, depth {}", spectral::globalAlgorithmName(scene.render.algorithm),
                                scene.render.maxDepth),
                    Fidelity::Exact, "max_trace_level depth + 1, adc_bailout = our threshold");

@@ -9,6 +9,7 @@
 // render.light_cutoff, no shadows).
 // A face is shaded exactly (per-pixel Phong) instead when fast Phong's assumptions do not hold
 // on it: a model without a cosine form (blinn), textured k_a/k_d (the coefficients vary), a
+// transmitting material (its transmission highlight has no expansion here), a
 // light sample whose factor f(r)·s varies over the face by more than the tolerance (a spot's
 // cone edge, attenuation at close range; checked at the three vertices against the centroid —
 // a check, not a bound: a cone edge between the vertices is not seen), or one that lies behind
@@ -73,7 +74,7 @@ class FastPhongFace {
     std::array<Imath::V3d, 3> n;
     for (int i = 0; i < 3; ++i) n[i] = Imath::V3d(t.normals[i]);
     const auto field = ScreenNormalField::make(t.screen, n);
-    if (!field || !cosine || mat.kaTexture || mat.kdTexture) return;  // exact Phong
+    if (!field || !cosine || mat.kaTexture || mat.kdTexture || mat.optics.transmits()) return;  // exact Phong
 
     c_ = pass.coefficients[static_cast<size_t>(material)];
     const bool gl = usesOpenGLColors(mat.model);

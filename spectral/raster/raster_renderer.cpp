@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "raster_shading.h"
 #include "scanline.h"
 #include "spectral/core/wavelength_counts.h"
+#include "spectral/models/transparency.h"
 #include "spectral/render/camera.h"
 #include "spectral/scene/scene_loader.h"
 #include "view_transform.h"
@@ -63,17 +65,6 @@ struct RasterRenderer::Frame {
   RasterCounters setup;
 };
 
-void checkRasterMaterials(const Scene& scene) {
-  for (const Shape& sh : scene.shapes) {
-    const Material& m = scene.materials[static_cast<size_t>(sh.material)];
-    if (m.optics.transparency != TransparencyMode::None || m.optics.transmits())
-      throw std::invalid_argument(fmt::format(
-          "{}: material '{}' (of shape '{}') is transparent or transmits (k_t ≠ 0): the raster path (render.algorithm \"{}\") "
-          "does not draw transparency yet; render this scene with \"local\", \"whitted\" or \"hall\"",
-          scene.path.empty() ? "scene" : scene.path, m.name, sh.name, globalAlgorithmName(scene.render.algorithm)));
-  }
-}
-
 RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options) : scene_(scene), opt_(options) {
   if (!isRasterAlgorithm(scene.render.algorithm))
     throw std::invalid_argument(fmt::format("raster: render.algorithm \"{}\" is not one of the raster path's (flat, gouraud, phong, fast-phong)",
@@ -91,7 +82,6 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options)
     throw std::invalid_argument(fmt::format(
         "{}: /render/filter: the raster path (render.algorithm \"{}\") reconstructs with the box filter of radius 0.5 only",
         scene.path.empty() ? "scene" : scene.path, globalAlgorithmName(scene.render.algorithm)));
-  checkRasterMaterials(scene);
 
   frame_ = std::make_unique<Frame>();
   Frame& f = *frame_;
@@ -173,7 +163,13 @@ class PassRenderer {
 
   PassRenderer(const Scene& scene, const RasterMesh& mesh, const std::vector<ScreenTriangle>& screen,
                const std::vector<float>& side, const RasterShader<N>& shader, const RenderOptions& opt, bool perspective)
-      : scene_(scene), mesh_(mesh), screen_(screen), side_(side), shader_(shader), opt_(opt), perspective_(perspective) {}
+      : scene_(scene), mesh_(mesh), screen_(screen), side_(side), shader_(shader), opt_(opt), perspective_(perspective) {
+    transparent_.resize(mesh_.triangles.size());
+    for (size_t t = 0; t < mesh_.triangles.size(); ++t) {
+      transparent_[t] = seenThrough(material(t)) ? 1 : 0;
+      hasTransparency_ = hasTransparency_ || transparent_[t];
+    }
+  }
 
   // The values at the tessellation's triangle corners for pass s (and flat's face colours).
   void prepare(int s, const SampledWavelengths<N>& w, RayCounters& counters) {
@@ -253,6 +249,7 @@ class PassRenderer {
       // interpolated by the same operations as in the pass below (scanline.h), so it compares equal.
       for (int index : tris) {
         const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
+        if (transparent_[static_cast<size_t>(st.tri)]) continue;
         ScreenVertex<1> dv[3];
         for (int i = 0; i < 3; ++i) {
           dv[i].X = st.p[i].X, dv[i].Y = st.p[i].Y, dv[i].x = st.p[i].x, dv[i].y = st.p[i].y;
@@ -264,74 +261,170 @@ class PassRenderer {
         });
       }
     }
-    for (int index : tris) {
-      const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
-      ScreenVertex<K> sv[3];
-      const float* c = &corner_[static_cast<size_t>(st.tri) * 3 * V];
-      for (int i = 0; i < 3; ++i) {
-        const ScreenPoint& p = st.p[i];
-        sv[i].X = p.X;
-        sv[i].Y = p.Y;
-        sv[i].x = p.x;
-        sv[i].y = p.y;
-        const float scale = perspective_ ? p.invW : 1.0f;
-        for (int k = 0; k < V; ++k) sv[i].v[k] = scale * (p.bary.x * c[k] + p.bary.y * c[V + k] + p.bary.z * c[2 * V + k]);
-        sv[i].v[K - 1] = p.invW;
-      }
-      std::uint64_t covered = 0;
-      const FastPhongFace<N>* fast = nullptr;
-      if constexpr (M == Mode::FastPhong)
-        if (fast_[static_cast<size_t>(index)].shading() == FaceShading::FastPhong) fast = &fast_[static_cast<size_t>(index)];
-      int lastPx = -2, lastPy = -2;
-      scanTriangle<K>(sv[0], sv[1], sv[2], ox, oy, width, y0, y1, [&](int px, int py, const std::array<float, K>& I) {
-        ++covered;
-        if (fast) {  // the forward differences step over every covered sample of the scan line
-          if (py != lastPy || px != lastPx + 1)
-            fast->restart(px + static_cast<double>(ox) / kSubpixelScale, py + static_cast<double>(oy) / kSubpixelScale, steps);
-          else
-            FastPhongFace<N>::step(steps);
-          lastPx = px, lastPy = py;
+    // The A-buffer: per sample a list of the transparent fragments in front of the opaque depth.
+    std::vector<int> head(hasTransparency_ ? n : 0, -1);
+    std::vector<Fragment> frags;
+    std::vector<float> fragValues;
+    // Pass 0: the opaque triangles into the z-buffer; pass 1: the transparent ones into the lists.
+    for (int transparentPass = 0; transparentPass < (hasTransparency_ ? 2 : 1); ++transparentPass) {
+      for (int index : tris) {
+        const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
+        if (transparent_[static_cast<size_t>(st.tri)] != transparentPass) continue;
+        ScreenVertex<K> sv[3];
+        const float* c = &corner_[static_cast<size_t>(st.tri) * 3 * V];
+        for (int i = 0; i < 3; ++i) {
+          const ScreenPoint& p = st.p[i];
+          sv[i].X = p.X;
+          sv[i].Y = p.Y;
+          sv[i].x = p.x;
+          sv[i].y = p.y;
+          const float scale = perspective_ ? p.invW : 1.0f;
+          for (int k = 0; k < V; ++k) sv[i].v[k] = scale * (p.bary.x * c[k] + p.bary.y * c[V + k] + p.bary.z * c[2 * V + k]);
+          sv[i].v[K - 1] = p.invW;
         }
-        const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
-        const float invW = I[K - 1];
-        if constexpr (M == Mode::FastPhong) {
-          if (owner[at] >= 0 || !(invW > 0.0f && invW >= depth[at])) return;  // the first at the nearest depth
-        } else {
-          if (!(invW > depth[at])) return;
-        }
-        depth[at] = invW;
-        owner[at] = st.tri;
-        const float unscale = perspective_ ? 1.0f / invW : 1.0f;
-        float* out = &values[at * V];
-        for (int k = 0; k < V; ++k) out[k] = I[k] * unscale;
-        if constexpr (M == Mode::FastPhong) {
-          ownerScreen[at] = index;
-          if (fast) {
-            ++counters.shadingPoints;
-            counters.shadedWavelengths += N;
-            const SampledSpectrum<N> L = fast->value(steps);
-            for (int k = 0; k < N; ++k) out[k] = L[k];
+        std::uint64_t covered = 0;
+        const FastPhongFace<N>* fast = nullptr;
+        if constexpr (M == Mode::FastPhong)
+          if (fast_[static_cast<size_t>(index)].shading() == FaceShading::FastPhong) fast = &fast_[static_cast<size_t>(index)];
+        int lastPx = -2, lastPy = -2;
+        scanTriangle<K>(sv[0], sv[1], sv[2], ox, oy, width, y0, y1, [&](int px, int py, const std::array<float, K>& I) {
+          ++covered;
+          if (fast) {  // the forward differences step over every covered sample of the scan line
+            if (py != lastPy || px != lastPx + 1)
+              fast->restart(px + static_cast<double>(ox) / kSubpixelScale, py + static_cast<double>(oy) / kSubpixelScale, steps);
+            else
+              FastPhongFace<N>::step(steps);
+            lastPx = px, lastPy = py;
           }
-        }
-      });
-      rc.fragments += covered;
+          const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
+          const float invW = I[K - 1];
+          float* out = nullptr;
+          if (transparentPass) {
+            // Kept only in front of the opaque surface (a fragment at its depth or behind is hidden).
+            if (!(invW > 0.0f && invW > depth[at])) return;
+            frags.push_back(Fragment{invW, st.tri, index, head[at]});
+            head[at] = static_cast<int>(frags.size()) - 1;
+            fragValues.resize(frags.size() * V);
+            out = &fragValues[(frags.size() - 1) * V];
+          } else {
+            if constexpr (M == Mode::FastPhong) {
+              if (owner[at] >= 0 || !(invW > 0.0f && invW >= depth[at])) return;  // the first at the nearest depth
+            } else {
+              if (!(invW > depth[at])) return;
+            }
+            depth[at] = invW;
+            owner[at] = st.tri;
+            out = &values[at * V];
+            if constexpr (M == Mode::FastPhong) ownerScreen[at] = index;
+          }
+          const float unscale = perspective_ ? 1.0f / invW : 1.0f;
+          for (int k = 0; k < V; ++k) out[k] = I[k] * unscale;
+          if constexpr (M == Mode::FastPhong) {
+            if (fast) {
+              ++counters.shadingPoints;
+              counters.shadedWavelengths += N;
+              const SampledSpectrum<N> L = fast->value(steps);
+              for (int k = 0; k < N; ++k) out[k] = L[k];
+            }
+          }
+        });
+        rc.fragments += covered;
+      }
     }
     for (int py = y0; py < y1; ++py)
       for (int px = 0; px < width; ++px) {
         const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
         SampledSpectrum<N> L(0.0f);
         const int t = owner[at];
-        if (t < 0) {
+        const int opaqueScreen = M == Mode::FastPhong ? ownerScreen[at] : -1;
+        if (hasTransparency_ && head[at] >= 0) {
+          rc.transparentFragments += composite(frags, fragValues, head[at], t, opaqueScreen, &values[at * V], px, py, L, counters);
+          ++rc.samples;
+        } else if (t < 0) {
           L = shader_.fog(L, std::numeric_limits<float>::infinity(), w_, counters);
         } else {
           ++rc.samples;
-          L = resolve(t, M == Mode::FastPhong ? ownerScreen[at] : -1, &values[at * V], px, py, counters);
+          Imath::V3f P(0.0f);
+          L = resolve(t, opaqueScreen, &values[at * V], px, py, counters, P);
+          L = shader_.fog(L, (P - shader_.eye()).length(), w_, counters);
         }
         film.addSample(px, py, L, w_);
       }
   }
 
  private:
+  struct Fragment {
+    float invW;
+    int tri, screen;
+    int next;  // the sample's previous fragment (-1: none)
+  };
+
+  // A surface the eye sees through: transmitting with a transparency mode (a transmitting
+  // material without one is drawn opaque, with its transmission highlight, as by the ray tracer).
+  static bool seenThrough(const Material& m) { return m.optics.transmits() && m.optics.transparency != TransparencyMode::None; }
+
+  // One sample with transparent fragments (the list from `first`) in front of the opaque surface
+  // `opaque` (−1: the background): the fragments sorted front to back by 1/w (a tie: the earlier
+  // triangle first), the layers the ray tracer's tree reaches (below) resolved and composited back
+  // to front with the formulas of spectral/models/transparency.h, fog by the front layer's
+  // distance. Returns the number of fragments.
+  //   The ray tracer's local algorithm continues a ray behind layer i (transparent) to layer i + 1
+  //   only if i + 1 ≤ render.max_depth and the branch weight β·c stays above render.threshold
+  //   (c = k̄_t interpolated, k_t(λ) filtered, 1 for a screen door that shows what is behind; a
+  //   door that shows its own surface ends the ray): the same here, so that both paths drop the
+  //   same layers.
+  std::uint64_t composite(const std::vector<Fragment>& frags, const std::vector<float>& fragValues, int first, int opaque,
+                          int opaqueScreen, const float* opaqueValues, int px, int py, SampledSpectrum<N>& out,
+                          RayCounters& counters) const {
+    thread_local std::vector<int> list;
+    list.clear();
+    for (int i = first; i >= 0; i = frags[static_cast<size_t>(i)].next) list.push_back(i);
+    std::sort(list.begin(), list.end(), [&](int a, int b) {
+      const float za = frags[static_cast<size_t>(a)].invW, zb = frags[static_cast<size_t>(b)].invW;
+      return za != zb ? za > zb : a < b;  // nearer first; a tie: the triangle drawn first
+    });
+    const int k = static_cast<int>(list.size());
+    const int layers = k + (opaque >= 0 ? 1 : 0);
+    const auto optics = [&](int i) -> const MaterialOptics& { return material(static_cast<size_t>(frags[static_cast<size_t>(list[static_cast<size_t>(i)])].tri)).optics; };
+    int reached = 1;  // layers 0 … reached − 1 are on the ray tree (reached = layers + 1: the background too)
+    SampledSpectrum<N> beta(1.0f);
+    for (int i = 0; i < k && reached == i + 1; ++i) {
+      const MaterialOptics& o = optics(i);
+      SampledSpectrum<N> c(1.0f);
+      if (o.transparency == TransparencyMode::ScreenDoor) {
+        if (!screenDoorShowsBehind(o.ktMean, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py))) break;
+      } else {
+        c = o.transparency == TransparencyMode::Filtered ? o.kt.sample(w_) : SampledSpectrum<N>(o.ktMean);
+      }
+      if (i + 1 > maxDepth_) break;
+      const SampledSpectrum<N> b = beta * c;
+      if (!(b.average() > threshold_)) break;
+      beta = b;
+      reached = i + 2;
+    }
+    SampledSpectrum<N> I(0.0f);  // what lies behind the layer being composited
+    Imath::V3f P(0.0f);
+    for (int i = std::min(reached, layers) - 1; i >= 0; --i) {
+      if (i == k) {
+        I = resolve(opaque, opaqueScreen, opaqueValues, px, py, counters, P);
+        continue;
+      }
+      const Fragment& f = frags[static_cast<size_t>(list[static_cast<size_t>(i)])];
+      const SampledSpectrum<N> I1 = resolve(f.tri, f.screen, &fragValues[static_cast<size_t>(list[static_cast<size_t>(i)]) * V], px, py, counters, P);
+      const MaterialOptics& o = optics(i);
+      switch (o.transparency) {
+        case TransparencyMode::Interpolated: I = interpolatedTransparency(o.ktMean, I1, I); break;
+        case TransparencyMode::Filtered: I = filteredTransparency(o.kt.sample(w_), I1, I); break;
+        case TransparencyMode::ScreenDoor:
+          I = screenDoorTransparency(o.ktMean, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), I1, I);
+          break;
+        case TransparencyMode::None: I = I1; break;
+      }
+    }
+    out = shader_.fog(I, (P - shader_.eye()).length(), w_, counters);  // P: the front layer's, resolved last
+    return static_cast<std::uint64_t>(k);
+  }
+
   const Material& material(size_t t) const {
     return scene_.materials[static_cast<size_t>(scene_.shapes[static_cast<size_t>(mesh_.triangleShape[t])].material)];
   }
@@ -351,7 +444,7 @@ class PassRenderer {
                             3.0f;
       Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), 3u, static_cast<std::uint32_t>(s_));
       sampler.setDimension(kSamplerDimIntegrator);
-      face_[t] = shader_.shade(material(t), P, Ng, uv, w_, sampler, counters);
+      face_[t] = shader_.shade(material(t), P, Ng, uv, w_, sampler, counters, sd > 0.0f);
     }
     for (int i = 0; i < 3; ++i) {
       const auto v = static_cast<size_t>(tri[static_cast<size_t>(i)]);
@@ -363,7 +456,7 @@ class PassRenderer {
         if (needsVertexShading_[t]) {
           Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
           sampler.setDimension(kSamplerDimIntegrator);
-          const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters);
+          const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters, sd > 0.0f);
           for (int k = 0; k < N; ++k) o[k] = L[k];
         }
         const Imath::V3f n = sd * mesh_.normals[v];
@@ -373,7 +466,7 @@ class PassRenderer {
       } else if constexpr (M == Mode::Gouraud) {
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
         sampler.setDimension(kSamplerDimIntegrator);
-        const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters);
+        const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters, sd > 0.0f);
         for (int k = 0; k < N; ++k) o[k] = L[k];
         o[N] = P.x, o[N + 1] = P.y, o[N + 2] = P.z;
       } else {
@@ -385,10 +478,11 @@ class PassRenderer {
     }
   }
 
-  SampledSpectrum<N> resolve(int t, int screenIndex, const float* v, int px, int py, RayCounters& counters) const {
+  // The surface's radiance at one sample (without fog) and its position P.
+  SampledSpectrum<N> resolve(int t, int screenIndex, const float* v, int px, int py, RayCounters& counters, Imath::V3f& P) const {
     const auto ts = static_cast<size_t>(t);
     SampledSpectrum<N> L(0.0f);
-    Imath::V3f P;
+    const bool front = side_[ts] > 0.0f;
     if constexpr (M == Mode::FastPhong) {
       P = readV3(v + N);
       if (fast_[static_cast<size_t>(screenIndex)].shading() != FaceShading::ExactPhong) {
@@ -400,7 +494,7 @@ class PassRenderer {
         Ns = len > 0.0f ? Ns / len : Ng;
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), static_cast<std::uint32_t>(s_));
         sampler.setDimension(kSamplerDimIntegrator);
-        L = shader_.shade(material(ts), P, Ns, Imath::V2f(v[N + 6], v[N + 7]), w_, sampler, counters);
+        L = shader_.shade(material(ts), P, Ns, Imath::V2f(v[N + 6], v[N + 7]), w_, sampler, counters, front);
       }
     } else if constexpr (M == Mode::Flat) {
       L = face_[ts];
@@ -416,9 +510,9 @@ class PassRenderer {
       P = readV3(v + 3);
       Sampler sampler(opt_.seed, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), static_cast<std::uint32_t>(s_));
       sampler.setDimension(kSamplerDimIntegrator);
-      L = shader_.shade(material(ts), P, Ns, Imath::V2f(v[6], v[7]), w_, sampler, counters);
+      L = shader_.shade(material(ts), P, Ns, Imath::V2f(v[6], v[7]), w_, sampler, counters, front);
     }
-    return shader_.fog(L, (P - shader_.eye()).length(), w_, counters);
+    return L;
   }
 
   const Scene& scene_;
@@ -428,6 +522,10 @@ class PassRenderer {
   const RasterShader<N>& shader_;
   const RenderOptions& opt_;
   bool perspective_;
+  std::vector<unsigned char> transparent_;  // per mesh triangle: seenThrough(its material)
+  bool hasTransparency_ = false;
+  int maxDepth_ = scene_.render.maxDepth;
+  float threshold_ = scene_.render.threshold;
   int s_ = 0;
   SampledWavelengths<N> w_;
   std::vector<float> corner_;

@@ -24,8 +24,23 @@
 // Threads: the image is cut into bands of RenderOptions::tileSize rows; a band is rasterised
 // by one task (its own z-buffer, its own pixels), in the triangles' fixed order, so the image is
 // the same whatever the thread count.
-// Not drawn: shadows (every light is visible), transparency and transmission (an error names
-// the material), reconstruction filters other than the box of radius ½ (an error).
+// Transparency (a transmitting material with a transparency mode: interpolated, screen door or
+// filtered, the ray tracer's local semantics, spectral/models/transparency.h) by an A-buffer:
+// the opaque triangles first, into the z-buffer; then every transparent fragment in front of the
+// opaque depth is kept in its sample's list; at the resolve a sample's list is sorted by depth,
+// the layers the ray tracer's local algorithm would reach (render.max_depth, render.threshold)
+// are shaded and composited back to front over the opaque surface, and fog is applied once by the
+// front layer's distance. Why an A-buffer and not sorted triangles or depth peeling: sorting
+// triangles back to front cannot order two interpenetrating triangles (each is in front on one
+// side of their intersection line) unless they are split along it, and the filtered and
+// interpolated formulas do not commute, so the order must be right per sample; depth peeling gets
+// it per sample too but costs one full pass per layer. The per-sample list is exact in the order,
+// costs memory only where transparent surfaces are, and lets the shading of a layer that the
+// ray tracer's tree would not reach be skipped. A transmitting material without a transparency
+// mode is drawn opaque with its transmission highlight (as by the ray tracer's local algorithm).
+// Fast Phong shades transmitting faces exactly (per-pixel Phong).
+// Not drawn: shadows (every light is visible), reconstruction filters other than the box of
+// radius ½ (an error).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -47,6 +62,7 @@ struct RasterCounters {
   std::uint64_t culled = 0;           // triangles wholly outside (behind the near plane, beyond the band)
   std::uint64_t fragments = 0;        // covered samples, Σ over triangles and passes (before the depth test)
   std::uint64_t samples = 0;          // samples a surface was resolved at (after the depth test)
+  std::uint64_t transparentFragments = 0;  // transparent fragments in front of the opaque depth (A-buffer entries)
   std::uint64_t passes = 0;
   // fast-phong: screen triangles per choice (fast_phong_face.h), Σ over passes, and the largest
   // stated bound of a face's |fast Phong − Phong| (radiance, every wavelength; +∞ if a face has none).
@@ -63,6 +79,7 @@ struct RasterCounters {
     culled += o.culled;
     fragments += o.fragments;
     samples += o.samples;
+    transparentFragments += o.transparentFragments;
     passes += o.passes;
     return *this;
   }
@@ -77,8 +94,7 @@ struct RasterStats {
 
 class RasterRenderer {
  public:
-  // Validates the options and the scene (an algorithm of the raster path, no transparency, the
-  // box filter) and tessellates the scene; throws std::invalid_argument with a full message.
+  // Validates the options and the scene (an algorithm of the raster path, the box filter) and tessellates the scene; throws std::invalid_argument with a full message.
   // The scene must outlive the renderer.
   RasterRenderer(const Scene& scene, const RenderOptions& options);
   ~RasterRenderer();
@@ -100,9 +116,5 @@ class RasterRenderer {
   std::unique_ptr<Frame> frame_;
   RasterStats stats_;
 };
-
-// Throws std::invalid_argument naming the first material of a drawn shape that the raster path
-// cannot draw (transparency, transmission).
-void checkRasterMaterials(const Scene& scene);
 
 }  // namespace spectral

@@ -12,6 +12,11 @@
 // light is also in front of the face itself (N_g·L > 0), exists to agree with its shadow rays,
 // and the raster path traces none; at the terminator of a tessellated sphere it would darken
 // whole triangles that the vertex normals light.
+// A transmitting material (k_t ≠ 0) adds the specular transmission highlight of every light on
+// its far side (transmission_highlight_term.h, the ray tracer's local algorithm's term), with
+// n_view/n_far by the side the eye sees: the front (the side the face normal points to) is
+// entered from the air, n_view/n_far = 1/n(λ); the back is left, n(λ)/1 — as the ray tracer's
+// local algorithm, which never pushes a medium for transparency, decides.
 #pragma once
 #include <Imath/ImathVec.h>
 
@@ -20,6 +25,7 @@
 #include "spectral/models/surface_coefficients.h"
 #include "spectral/render/direct_lighting.h"
 #include "spectral/render/local_term.h"
+#include "spectral/render/transmission_highlight_term.h"
 
 namespace spectral {
 
@@ -30,9 +36,10 @@ class RasterShader {
   RasterShader(const Scene& scene, const Imath::V3f& eye)
       : scene_(scene), lights_(LightSet::make(scene)), eye_(eye), fogActive_(scene.fog && fogIsActive(*scene.fog)) {}
 
-  // Ns unit and on the viewer's side; uv the point's texture coordinates.
+  // Ns unit and on the viewer's side; uv the point's texture coordinates; front: the eye sees the
+  // side the face normal points to (only a transmitting material's highlight depends on it).
   SampledSpectrum<N> shade(const Material& mat, const Imath::V3f& P, const Imath::V3f& Ns, const Imath::V2f& uv, const SampledWavelengths<N>& w, Sampler& sampler,
-                           RayCounters& counters) const {
+                           RayCounters& counters, bool front = true) const {
     ++counters.shadingPoints;
     counters.shadedWavelengths += N;
     const SurfaceCoefficients<N> c = (mat.kaTexture || mat.kdTexture) ? SurfaceCoefficients<N>::at(mat, w, uv.x, uv.y)
@@ -42,6 +49,14 @@ class RasterShader {
     SampledSpectrum<N> L = localConstantTerm(c, lights_.ambientLight(scene_, w));
     if (!lights_.direct.empty())
       L += sumDirectLightingWith<N>(scene_, lights_, AlwaysVisible{}, p, w, sampler, counters, skip_, LocalTerm<N>{mat.model, c});
+    if (mat.optics.transmits() && !lights_.direct.empty()) {
+      const SampledSpectrum<N> kt = mat.optics.kt.sample(w);
+      const SampledSpectrum<N> n = mat.hasIor ? mat.ior.sampleN(w) : SampledSpectrum<N>(1.0f);
+      const SampledSpectrum<N> eta = front ? SampledSpectrum<N>(1.0f) / n : n;
+      const LightingPoint far{P, -Ns, ShadingContext::make(-Ns, A)};
+      L += sumDirectLightingWith<N>(scene_, lights_, AlwaysVisible{}, far, w, sampler, counters, skip_,
+                                    TransmissionHighlightTerm<N>{kt, mat.optics.p, eta});
+    }
     return L;
   }
 

@@ -1,32 +1,8 @@
 #include "local_transparency_integrator.h"
 
-#include "../models/refraction.h"
-#include "../models/transmission_highlight.h"
+#include "transmission_highlight_term.h"
 
 namespace spectral {
-
-namespace {
-
-// L_tspek,j for the light loop; the loop's context has the normal turned to the far side.
-template <int N>
-struct TransmissionHighlightTerm {
-  const SampledSpectrum<N>& kt;
-  float p;
-  const SampledSpectrum<N>& eta;  // n_view/n_far per wavelength
-  SampledSpectrum<N> direct(const ShadingContext& lc, const LightSpectra<N>& l) const {
-    const Imath::V3f Nv = -lc.N;
-    SampledSpectrum<N> cosPhi(0.0f);
-    Imath::V3f T(0.0f);
-    for (int i = 0; i < N; ++i)
-      cosPhi[i] = i > 0 && eta[i] == eta[i - 1] ? cosPhi[i - 1] : refract(lc.A, Nv, eta[i], T) ? T.dot(lc.L) : 0.0f;
-    return transmissionHighlight(kt, cosPhi, p, l.I);
-  }
-  SampledSpectrum<N> unshadowed(const LightSpectra<N>&) const { return SampledSpectrum<N>(0.0f); }
-  bool hasUnshadowed() const { return false; }
-  bool wantsOpenGLColors() const { return false; }
-};
-
-}  // namespace
 
 template <int N>
 SampledSpectrum<N> LocalTransparencyIntegrator<N>::shadeHit(const Ray& ray, const Hit& hit,

@@ -3,7 +3,7 @@
 // vertex values, a highlight inside a face is missed by Gouraud and caught by Phong, the z-buffer
 // shows the nearer of two interpenetrating triangles, a triangle crossing the camera plane is
 // clipped to what the ray tracer sees, the image does not depend on the thread count, and what the
-// raster path cannot draw is an error.
+// raster path cannot draw (a filter other than the box) is an error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -311,14 +311,9 @@ TEST(RasterRenderer, RefusesWhatItCannotDraw) {
   build::addMaterial(s, build::glass(1.5f, 0.8f, 0.0f, "window"));
   s.shapes.push_back(build::sphere({0, 0, 0}, 1.0f, 0, "pane"));
   s.render.algorithm = GlobalAlgorithm::Gouraud;
-  try {
-    RasterRenderer r(s, options());
-    FAIL() << "a transmitting material was accepted";
-  } catch (const std::invalid_argument& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'window'"), std::string::npos) << m;
-    EXPECT_NE(m.find("does not draw transparency"), std::string::npos) << m;
-  }
+  // A transmitting material is drawn (opaque without a transparency mode, with its transmission
+  // highlight; raster_transparency_test.cpp has the modes).
+  EXPECT_NO_THROW(RasterRenderer(s, options()));
   s.materials[0] = build::lambert(Spectrum::constant(0.5f));
   RenderOptions o = options();
   o.filter = PixelFilterSpec::gaussian();
