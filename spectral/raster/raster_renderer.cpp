@@ -6,11 +6,14 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "clip_polygon.h"
@@ -175,9 +178,14 @@ class PassRenderer {
   void prepare(int s, const SampledWavelengths<N>& w, RayCounters& counters) {
     s_ = s;
     w_ = w;
-    corner_.assign(mesh_.triangles.size() * 3 * V, 0.0f);
+    // Every value that is read is written first (all of them here; fast Phong's on first use).
+    const size_t cornerValues = mesh_.triangles.size() * 3 * V;
+    if (cornerSize_ != cornerValues) corner_.reset(new float[cornerValues]), cornerSize_ = cornerValues;
     if constexpr (M == Mode::Flat) face_.assign(mesh_.triangles.size(), SampledSpectrum<N>(0.0f));
-    if constexpr (M == Mode::FastPhong) prepareFastPhong();
+    if constexpr (M == Mode::FastPhong) {
+      prepareFastPhong();
+      return;
+    }
     std::mutex m;
     tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh_.triangles.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
       RayCounters local;
@@ -187,68 +195,128 @@ class PassRenderer {
     });
   }
 
-  // Fast Phong: each screen triangle's face (its choice, its frozen lights), and which mesh
-  // triangles need Gouraud's vertex values.
+  // Fast Phong: the pass's shared spectra; every face is set up lazily (ensureFace), by the first
+  // band that finds it owning a visible sample after the depth pre-pass, and so are a Gouraud
+  // face's vertex values (ensureVertexShading): a face that is hidden, back-facing behind the
+  // front, or outside every band costs no set-up.
   void prepareFastPhong() {
     if (fast_.size() != screen_.size()) fast_.resize(screen_.size());
-    needsVertexShading_.assign(mesh_.triangles.size(), 0);
+    faceState_ = std::make_unique<std::atomic<unsigned char>[]>(screen_.size());
+    vertexState_ = std::make_unique<std::atomic<unsigned char>[]>(mesh_.triangles.size());
+    cornerState_ = std::make_unique<std::atomic<unsigned char>[]>(mesh_.triangles.size());
     if (!fastLights_) fastLights_ = std::make_unique<LightSet>(LightSet::make(scene_));
-    const FastPhongPass<N> pass = FastPhongPass<N>::make(scene_, *fastLights_, w_);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, screen_.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) {
-        const ScreenTriangle& st = screen_[i];
-        const auto ts = static_cast<size_t>(st.tri);
-        const auto& tri = mesh_.triangles[ts];
-        const float sd = side_[ts];
-        FastPhongTriangle t;
-        t.Ng = sd * mesh_.faceNormals[ts];
-        for (int k = 0; k < 3; ++k) {
-          const Imath::V3f& b = st.p[k].bary;
-          t.screen[static_cast<size_t>(k)] = Imath::V2d(st.p[k].x, st.p[k].y);
-          Imath::V3f n(0.0f), P(0.0f);
-          for (int c = 0; c < 3; ++c) {
-            const auto v = static_cast<size_t>(tri[static_cast<size_t>(c)]);
-            n += b[c] * sd * mesh_.normals[v];
-            P += b[c] * mesh_.positions[v];
-          }
-          t.normals[static_cast<size_t>(k)] = n;
-          t.P[static_cast<size_t>(k)] = P;
+    fastPass_ = FastPhongPass<N>::make(scene_, *fastLights_, w_);
+  }
+
+  // Runs `work` once for the flag (0 → 1 busy → 2 done); a thread that finds it busy waits.
+  template <class Work>
+  static void once(std::atomic<unsigned char>& state, Work&& work) {
+    if (state.load(std::memory_order_acquire) == 2) return;
+    unsigned char expected = 0;
+    if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+      work();
+      state.store(2, std::memory_order_release);
+      return;
+    }
+    while (state.load(std::memory_order_acquire) != 2) std::this_thread::yield();
+  }
+
+  // Screen triangle i's face (its choice, its frozen lights) and its mesh triangle's corner
+  // values, set up on first use.
+  const FastPhongFace<N>& ensureFace(size_t i, RayCounters& counters) {
+    once(faceState_[i], [&] {
+      const ScreenTriangle& st = screen_[i];
+      const auto ts = static_cast<size_t>(st.tri);
+      once(cornerState_[ts], [&] { prepareTriangle(ts, counters); });
+      const auto& tri = mesh_.triangles[ts];
+      const float sd = side_[ts];
+      FastPhongTriangle t;
+      t.Ng = sd * mesh_.faceNormals[ts];
+      for (int k = 0; k < 3; ++k) {
+        const Imath::V3f& b = st.p[k].bary;
+        t.screen[static_cast<size_t>(k)] = Imath::V2d(st.p[k].x, st.p[k].y);
+        Imath::V3f nrm(0.0f), P(0.0f);
+        for (int c = 0; c < 3; ++c) {
+          const auto v = static_cast<size_t>(tri[static_cast<size_t>(c)]);
+          nrm += b[c] * sd * mesh_.normals[v];
+          P += b[c] * mesh_.positions[v];
         }
-        fast_[i].prepare(scene_, *fastLights_, pass, scene_.shapes[static_cast<size_t>(mesh_.triangleShape[ts])].material, t,
-                         shader_.eye(), fastOptions_, opt_.seed,
-                         static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
-        if (fast_[i].shading() == FaceShading::Gouraud) needsVertexShading_[ts] = 1;  // benign race: all write 1
+        t.normals[static_cast<size_t>(k)] = nrm;
+        t.P[static_cast<size_t>(k)] = P;
+      }
+      if (!fast_[i]) fast_[i] = std::make_unique<FastPhongFace<N>>();  // kept for the next passes
+      fast_[i]->prepare(scene_, *fastLights_, fastPass_, scene_.shapes[static_cast<size_t>(mesh_.triangleShape[ts])].material, t,
+                       shader_.eye(), fastOptions_, opt_.seed, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
+      if (fast_[i]->shading() == FaceShading::Gouraud) ensureVertexShading(ts, counters);
+    });
+    return *fast_[i];
+  }
+
+  // Gouraud's values L(λ) at mesh triangle t's corners, on first use (fast Phong's Gouraud faces).
+  void ensureVertexShading(size_t t, RayCounters& counters) {
+    once(vertexState_[t], [&] {
+      const auto& tri = mesh_.triangles[t];
+      const float sd = side_[t];
+      for (int i = 0; i < 3; ++i) {
+        const auto v = static_cast<size_t>(tri[static_cast<size_t>(i)]);
+        Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
+        sampler.setDimension(kSamplerDimIntegrator);
+        const SampledSpectrum<N> L =
+            shader_.shade(material(t), mesh_.positions[v], sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters, sd > 0.0f);
+        float* o = &corner_[(t * 3 + static_cast<size_t>(i)) * V];
+        for (int k = 0; k < N; ++k) o[k] = L[k];
       }
     });
-    fastCounts_ = RasterCounters{};
-    for (const FastPhongFace<N>& f : fast_) {
-      switch (f.shading()) {
-        case FaceShading::Gouraud: ++fastCounts_.fastPhongGouraud; break;
-        case FaceShading::FastPhong: ++fastCounts_.fastPhongFast; break;
-        case FaceShading::ExactPhong: ++fastCounts_.fastPhongExact; break;
-      }
-      if (f.shading() != FaceShading::ExactPhong)
-        fastCounts_.fastPhongMaxBound = std::max(fastCounts_.fastPhongMaxBound, f.decision().radianceBound);
-    }
   }
-  // The fast-Phong counts of the last prepare().
-  const RasterCounters& fastCounts() const { return fastCounts_; }
+
+  // The fast-Phong counts of the last pass: the faces set up, per choice (call after its bands).
+  RasterCounters fastCounts() const {
+    RasterCounters c;
+    if constexpr (M == Mode::FastPhong) {
+      for (size_t i = 0; i < fast_.size(); ++i) {
+        if (faceState_[i].load(std::memory_order_acquire) != 2) continue;
+        const FastPhongFace<N>& f = *fast_[i];
+        switch (f.shading()) {
+          case FaceShading::Gouraud: ++c.fastPhongGouraud; break;
+          case FaceShading::FastPhong: ++c.fastPhongFast; break;
+          case FaceShading::ExactPhong: ++c.fastPhongExact; break;
+        }
+        if (f.shading() != FaceShading::ExactPhong) c.fastPhongMaxBound = std::max(c.fastPhongMaxBound, f.decision().radianceBound);
+      }
+    }
+    return c;
+  }
 
   // Rasterises and resolves the rows [y0, y1) into the film.
   void band(const std::vector<int>& tris, int y0, int y1, std::int64_t ox, std::int64_t oy, Film& film, RasterCounters& rc,
-            RayCounters& counters) const {
+            RayCounters& counters) {
     const int width = film.width();
     const size_t n = static_cast<size_t>(width) * static_cast<size_t>(y1 - y0);
-    std::vector<float> depth(n, 0.0f), values(n * V);
-    std::vector<int> owner(n, -1);
-    std::vector<int> ownerScreen(M == Mode::FastPhong ? n : 0, -1);
-    typename FastPhongFace<N>::Steps steps;
+    // The band's buffers, kept per thread from band to band (allocating and freeing them per band
+    // cost page faults on every band: they are larger than malloc's mmap threshold).
+    thread_local BandBuffers buffers;
+    BandBuffers& B = buffers;
+    B.depth.assign(n, 0.0f);
+    B.values.resize(n * V);  // read only where written
+    B.owner.assign(n, -1);
+    B.ownerScreen.assign(M == Mode::FastPhong ? n : 0, -1);
+    B.needed.assign(M == Mode::FastPhong ? tris.size() : 0, 0);  // per position in tris
+    std::vector<float>& depth = B.depth;
+    std::vector<float>& values = B.values;
+    std::vector<int>& owner = B.owner;
+    std::vector<int>& ownerScreen = B.ownerScreen;
+    std::vector<unsigned char>& needed = B.needed;
+    typename FastPhongFace<N>::Steps& steps = B.steps;
     if constexpr (M == Mode::FastPhong) {
+      // The face that will own each sample: the first at the nearest depth (the rule of the pass
+      // below), so that only the faces that own a sample are set up and scanned.
+      B.nearest.assign(n, -1);
+      std::vector<int>& nearest = B.nearest;
       // Depth pre-pass: fast Phong shades along the scan line (not deferred), so the nearest 1/w
       // of every sample is found first and only the sample that stays visible is shaded. 1/w is
       // interpolated by the same operations as in the pass below (scanline.h), so it compares equal.
-      for (int index : tris) {
-        const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
+      for (size_t pos = 0; pos < tris.size(); ++pos) {
+        const ScreenTriangle& st = screen_[static_cast<size_t>(tris[pos])];
         if (transparent_[static_cast<size_t>(st.tri)]) continue;
         ScreenVertex<1> dv[3];
         for (int i = 0; i < 3; ++i) {
@@ -257,78 +325,97 @@ class PassRenderer {
         }
         scanTriangle<1>(dv[0], dv[1], dv[2], ox, oy, width, y0, y1, [&](int px, int py, const std::array<float, 1>& I) {
           const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
-          if (I[0] > depth[at]) depth[at] = I[0];
+          if (I[0] > depth[at]) depth[at] = I[0], nearest[at] = static_cast<int>(pos);
         });
       }
+      for (int pos : nearest)
+        if (pos >= 0) needed[static_cast<size_t>(pos)] = 1;
     }
     // The A-buffer: per sample a list of the transparent fragments in front of the opaque depth.
-    std::vector<int> head(hasTransparency_ ? n : 0, -1);
-    std::vector<Fragment> frags;
-    std::vector<float> fragValues;
+    B.head.assign(hasTransparency_ ? n : 0, -1);
+    B.frags.clear();
+    B.fragValues.clear();
+    std::vector<int>& head = B.head;
+    std::vector<Fragment>& frags = B.frags;
+    std::vector<float>& fragValues = B.fragValues;
+    // Pass 0: the opaque triangles into the z-buffer; pass 1: the transparent ones into the lists.
+    // One triangle, interpolating C of the V values from `offset` on (fast Phong: only those its
+    // face's shading reads) and 1/w.
+    const auto scanFace = [&](auto count, int offset, int index, bool transparentPass, const FastPhongFace<N>* fast) {
+      constexpr int C = decltype(count)::value;
+      const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
+      ScreenVertex<C + 1> sv[3];
+      const float* c = &corner_[static_cast<size_t>(st.tri) * 3 * V + static_cast<size_t>(offset)];
+      for (int i = 0; i < 3; ++i) {
+        const ScreenPoint& p = st.p[i];
+        sv[i].X = p.X;
+        sv[i].Y = p.Y;
+        sv[i].x = p.x;
+        sv[i].y = p.y;
+        const float scale = perspective_ ? p.invW : 1.0f;
+        for (int k = 0; k < C; ++k) sv[i].v[k] = scale * (p.bary.x * c[k] + p.bary.y * c[V + k] + p.bary.z * c[2 * V + k]);
+        sv[i].v[C] = p.invW;
+      }
+      std::uint64_t covered = 0;
+      int lastPx = -2, lastPy = -2;
+      scanTriangle<C + 1>(sv[0], sv[1], sv[2], ox, oy, width, y0, y1, [&](int px, int py, const std::array<float, C + 1>& I) {
+        ++covered;
+        if (fast) {  // the forward differences step over every covered sample of the scan line
+          if (py != lastPy || px != lastPx + 1)
+            fast->restart(px + static_cast<double>(ox) / kSubpixelScale, py + static_cast<double>(oy) / kSubpixelScale, steps);
+          else
+            FastPhongFace<N>::step(steps);
+          lastPx = px, lastPy = py;
+        }
+        const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
+        const float invW = I[C];
+        float* out = nullptr;
+        if (transparentPass) {
+          // Kept only in front of the opaque surface (a fragment at its depth or behind is hidden).
+          if (!(invW > 0.0f && invW > depth[at])) return;
+          frags.push_back(Fragment{invW, st.tri, index, head[at]});
+          head[at] = static_cast<int>(frags.size()) - 1;
+          fragValues.resize(frags.size() * V);
+          out = &fragValues[(frags.size() - 1) * V];
+        } else {
+          if constexpr (M == Mode::FastPhong) {
+            if (owner[at] >= 0 || !(invW > 0.0f && invW >= depth[at])) return;  // the first at the nearest depth
+          } else {
+            if (!(invW > depth[at])) return;
+          }
+          depth[at] = invW;
+          owner[at] = st.tri;
+          out = &values[at * V];
+          if constexpr (M == Mode::FastPhong) ownerScreen[at] = index;
+        }
+        const float unscale = perspective_ ? 1.0f / invW : 1.0f;
+        for (int k = 0; k < C; ++k) out[offset + k] = I[k] * unscale;
+        if (fast) {
+          ++counters.shadingPoints;
+          counters.shadedWavelengths += N;
+          const SampledSpectrum<N> L = fast->value(steps);
+          for (int k = 0; k < N; ++k) out[k] = L[k];
+        }
+      });
+      rc.fragments += covered;
+    };
     // Pass 0: the opaque triangles into the z-buffer; pass 1: the transparent ones into the lists.
     for (int transparentPass = 0; transparentPass < (hasTransparency_ ? 2 : 1); ++transparentPass) {
-      for (int index : tris) {
-        const ScreenTriangle& st = screen_[static_cast<size_t>(index)];
-        if (transparent_[static_cast<size_t>(st.tri)] != transparentPass) continue;
-        ScreenVertex<K> sv[3];
-        const float* c = &corner_[static_cast<size_t>(st.tri) * 3 * V];
-        for (int i = 0; i < 3; ++i) {
-          const ScreenPoint& p = st.p[i];
-          sv[i].X = p.X;
-          sv[i].Y = p.Y;
-          sv[i].x = p.x;
-          sv[i].y = p.y;
-          const float scale = perspective_ ? p.invW : 1.0f;
-          for (int k = 0; k < V; ++k) sv[i].v[k] = scale * (p.bary.x * c[k] + p.bary.y * c[V + k] + p.bary.z * c[2 * V + k]);
-          sv[i].v[K - 1] = p.invW;
+      for (size_t pos = 0; pos < tris.size(); ++pos) {
+        const int index = tris[pos];
+        if (transparent_[static_cast<size_t>(screen_[static_cast<size_t>(index)].tri)] != transparentPass) continue;
+        if constexpr (M == Mode::FastPhong) {
+          // The value layout: L(λ) [0, N), P [N, N + 3), N_s [N + 3, N + 6), uv [N + 6, N + 8).
+          if (!transparentPass && !needed[pos]) continue;  // owns no sample: hidden
+          const FastPhongFace<N>& face = ensureFace(static_cast<size_t>(index), counters);
+          switch (face.shading()) {
+            case FaceShading::Gouraud: scanFace(std::integral_constant<int, N + 3>{}, 0, index, transparentPass, nullptr); break;
+            case FaceShading::FastPhong: scanFace(std::integral_constant<int, 3>{}, N, index, transparentPass, &face); break;
+            case FaceShading::ExactPhong: scanFace(std::integral_constant<int, 8>{}, N, index, transparentPass, nullptr); break;
+          }
+        } else {
+          scanFace(std::integral_constant<int, V>{}, 0, index, transparentPass, nullptr);
         }
-        std::uint64_t covered = 0;
-        const FastPhongFace<N>* fast = nullptr;
-        if constexpr (M == Mode::FastPhong)
-          if (fast_[static_cast<size_t>(index)].shading() == FaceShading::FastPhong) fast = &fast_[static_cast<size_t>(index)];
-        int lastPx = -2, lastPy = -2;
-        scanTriangle<K>(sv[0], sv[1], sv[2], ox, oy, width, y0, y1, [&](int px, int py, const std::array<float, K>& I) {
-          ++covered;
-          if (fast) {  // the forward differences step over every covered sample of the scan line
-            if (py != lastPy || px != lastPx + 1)
-              fast->restart(px + static_cast<double>(ox) / kSubpixelScale, py + static_cast<double>(oy) / kSubpixelScale, steps);
-            else
-              FastPhongFace<N>::step(steps);
-            lastPx = px, lastPy = py;
-          }
-          const size_t at = static_cast<size_t>(py - y0) * static_cast<size_t>(width) + static_cast<size_t>(px);
-          const float invW = I[K - 1];
-          float* out = nullptr;
-          if (transparentPass) {
-            // Kept only in front of the opaque surface (a fragment at its depth or behind is hidden).
-            if (!(invW > 0.0f && invW > depth[at])) return;
-            frags.push_back(Fragment{invW, st.tri, index, head[at]});
-            head[at] = static_cast<int>(frags.size()) - 1;
-            fragValues.resize(frags.size() * V);
-            out = &fragValues[(frags.size() - 1) * V];
-          } else {
-            if constexpr (M == Mode::FastPhong) {
-              if (owner[at] >= 0 || !(invW > 0.0f && invW >= depth[at])) return;  // the first at the nearest depth
-            } else {
-              if (!(invW > depth[at])) return;
-            }
-            depth[at] = invW;
-            owner[at] = st.tri;
-            out = &values[at * V];
-            if constexpr (M == Mode::FastPhong) ownerScreen[at] = index;
-          }
-          const float unscale = perspective_ ? 1.0f / invW : 1.0f;
-          for (int k = 0; k < V; ++k) out[k] = I[k] * unscale;
-          if constexpr (M == Mode::FastPhong) {
-            if (fast) {
-              ++counters.shadingPoints;
-              counters.shadedWavelengths += N;
-              const SampledSpectrum<N> L = fast->value(steps);
-              for (int k = 0; k < N; ++k) out[k] = L[k];
-            }
-          }
-        });
-        rc.fragments += covered;
       }
     }
     for (int py = y0; py < y1; ++py)
@@ -357,6 +444,13 @@ class PassRenderer {
     float invW;
     int tri, screen;
     int next;  // the sample's previous fragment (-1: none)
+  };
+  struct BandBuffers {
+    std::vector<float> depth, values, fragValues;
+    std::vector<int> owner, ownerScreen, nearest, head;
+    std::vector<unsigned char> needed;
+    std::vector<Fragment> frags;
+    typename FastPhongFace<N>::Steps steps;
   };
 
   // A surface the eye sees through: transmitting with a transparency mode (a transmitting
@@ -453,12 +547,7 @@ class PassRenderer {
       if constexpr (M == Mode::Flat) {
         o[0] = P.x, o[1] = P.y, o[2] = P.z;
       } else if constexpr (M == Mode::FastPhong) {
-        if (needsVertexShading_[t]) {
-          Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
-          sampler.setDimension(kSamplerDimIntegrator);
-          const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters, sd > 0.0f);
-          for (int k = 0; k < N; ++k) o[k] = L[k];
-        }
+        // L(λ): ensureVertexShading, for the Gouraud faces that are drawn.
         const Imath::V3f n = sd * mesh_.normals[v];
         o[N] = P.x, o[N + 1] = P.y, o[N + 2] = P.z;
         o[N + 3] = n.x, o[N + 4] = n.y, o[N + 5] = n.z;
@@ -485,7 +574,7 @@ class PassRenderer {
     const bool front = side_[ts] > 0.0f;
     if constexpr (M == Mode::FastPhong) {
       P = readV3(v + N);
-      if (fast_[static_cast<size_t>(screenIndex)].shading() != FaceShading::ExactPhong) {
+      if (fast_[static_cast<size_t>(screenIndex)]->shading() != FaceShading::ExactPhong) {
         for (int k = 0; k < N; ++k) L[k] = v[k];
       } else {  // exact Phong, as Mode::Phong
         const Imath::V3f Ng = side_[ts] * mesh_.faceNormals[ts];
@@ -528,14 +617,17 @@ class PassRenderer {
   float threshold_ = scene_.render.threshold;
   int s_ = 0;
   SampledWavelengths<N> w_;
-  std::vector<float> corner_;
+  std::unique_ptr<float[]> corner_;  // V values per triangle corner (uninitialised: written before read)
+  size_t cornerSize_ = 0;
   std::vector<SampledSpectrum<N>> face_;
   // Fast Phong (per screen triangle, per pass).
-  std::vector<FastPhongFace<N>> fast_;
-  std::vector<unsigned char> needsVertexShading_;
+  std::vector<std::unique_ptr<FastPhongFace<N>>> fast_;  // allocated for the faces set up (a face is large)
+  std::unique_ptr<std::atomic<unsigned char>[]> faceState_;    // per screen triangle: once()'s flag of ensureFace
+  std::unique_ptr<std::atomic<unsigned char>[]> vertexState_;  // per mesh triangle: of ensureVertexShading
+  std::unique_ptr<std::atomic<unsigned char>[]> cornerState_;  // per mesh triangle: its corners' P, N_s, uv
   std::unique_ptr<LightSet> fastLights_;
+  FastPhongPass<N> fastPass_;
   FastPhongOptions fastOptions_;
-  RasterCounters fastCounts_;
 };
 
 template <Mode M, int N>
@@ -552,7 +644,6 @@ void renderPasses(const Scene& scene, const RasterMesh& mesh, const std::vector<
     const std::int64_t ox = std::min<std::int64_t>(toFixed(fx), kSubpixelScale - 1);
     const std::int64_t oy = std::min<std::int64_t>(toFixed(fy), kSubpixelScale - 1);
     pass.prepare(s, passWavelengths<N>(opt, s), stats.rays);
-    stats.raster += pass.fastCounts();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, bands.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
       RasterCounters rc;
       RayCounters counters;
@@ -564,6 +655,7 @@ void renderPasses(const Scene& scene, const RasterMesh& mesh, const std::vector<
       stats.raster += rc;
       stats.rays += counters;
     });
+    stats.raster += pass.fastCounts();
     ++stats.raster.passes;
   }
 }

@@ -18,7 +18,11 @@
 //   Fast Phong: per screen triangle the H-test's Gouraud, fast Phong's forward differences of the
 //            cosines along each scan line (stepped over every covered sample, the model where the
 //            sample passes the depth test), or exact Phong (fast_phong_shader.h); the normal
-//            field is screen-linear whatever render.interpolation says.
+//            field is screen-linear whatever render.interpolation says. A depth pre-pass per
+//            band finds the face that will own each sample; only the faces that own one are set
+//            up (their choice, frozen lights, corner values and a Gouraud face's vertex shading,
+//            each once per pass by whichever band needs it first) and scanned, and each scans
+//            only the values its shading reads.
 //   Fog per sample by the eye distance of the interpolated position. Every vertex of a triangle
 //   is shaded on the side of the triangle the eye sees (two-sided surfaces).
 // Threads: the image is cut into bands of RenderOptions::tileSize rows; a band is rasterised
@@ -64,7 +68,8 @@ struct RasterCounters {
   std::uint64_t samples = 0;          // samples a surface was resolved at (after the depth test)
   std::uint64_t transparentFragments = 0;  // transparent fragments in front of the opaque depth (A-buffer entries)
   std::uint64_t passes = 0;
-  // fast-phong: screen triangles per choice (fast_phong_face.h), Σ over passes, and the largest
+  // fast-phong: the screen triangles set up (those owning a visible sample) per choice
+  // (fast_phong_face.h), Σ over passes, and the largest
   // stated bound of a face's |fast Phong − Phong| (radiance, every wavelength; +∞ if a face has none).
   std::uint64_t fastPhongGouraud = 0, fastPhongFast = 0, fastPhongExact = 0;
   double fastPhongMaxBound = 0.0;

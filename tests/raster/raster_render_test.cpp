@@ -291,7 +291,8 @@ TEST(RasterRenderer, SameImageForOneAndTwoThreads) {
   s.shapes.push_back(build::sphere({0, 1, 0}, 1.0f, m));
   s.shapes.push_back(build::plane({0, 0, 0}, {0, 1, 0}, fl));
   s.lights.push_back(build::pointLight({2, 4, -3}, Spectrum::constant(10.0f)));
-  for (GlobalAlgorithm a : {GlobalAlgorithm::Flat, GlobalAlgorithm::Gouraud, GlobalAlgorithm::Phong}) {
+  // fast-phong: its faces are set up lazily by whichever band meets them first.
+  for (GlobalAlgorithm a : {GlobalAlgorithm::Flat, GlobalAlgorithm::Gouraud, GlobalAlgorithm::Phong, GlobalAlgorithm::FastPhong}) {
     RenderOptions o = options(4);
     o.sampling = WavelengthSampling::Visible;
     o.pixelSampling = PixelSampling::Jitter;
