@@ -97,6 +97,44 @@ void Film::merge(const Film& other) {
   for (size_t i = 0; i < bins_.size(); ++i) bins_[i] += other.bins_[i];
 }
 
+void Film::addWindow(const Film& w, int x0, int y0) {
+  if (w.opt_.spectralBins != opt_.spectralBins || w.opt_.observer != opt_.observer || x0 < 0 || y0 < 0 ||
+      x0 + w.opt_.width > opt_.width || y0 + w.opt_.height > opt_.height)
+    throw std::invalid_argument(fmt::format("film: a {}x{} window at ({}, {}) with {} bins does not fit a {}x{} film with {} bins",
+                                            w.opt_.width, w.opt_.height, x0, y0, w.opt_.spectralBins, opt_.width,
+                                            opt_.height, opt_.spectralBins));
+  const size_t nb = static_cast<size_t>(opt_.spectralBins);
+  for (int y = 0; y < w.opt_.height; ++y)
+    for (int x = 0; x < w.opt_.width; ++x) {
+      const size_t q = static_cast<size_t>(y) * w.opt_.width + x;
+      const size_t p = static_cast<size_t>(y + y0) * opt_.width + (x + x0);
+      xyz_[p] += w.xyz_[q];
+      weight_[p] += w.weight_[q];
+      for (size_t b = 0; b < nb; ++b) bins_[p * nb + b] += w.bins_[q * nb + b];
+    }
+}
+
+void Film::appendSums(std::vector<double>& out) const {
+  out.reserve(out.size() + sumCount());
+  const size_t nb = static_cast<size_t>(opt_.spectralBins);
+  for (size_t p = 0; p < xyz_.size(); ++p) {
+    out.insert(out.end(), {xyz_[p].x, xyz_[p].y, xyz_[p].z, weight_[p]});
+    out.insert(out.end(), bins_.begin() + static_cast<std::ptrdiff_t>(p * nb), bins_.begin() + static_cast<std::ptrdiff_t>((p + 1) * nb));
+  }
+}
+
+void Film::readSums(const double* s, size_t count) {
+  if (count != sumCount())
+    throw std::invalid_argument(fmt::format("film: {} sums for a {}x{} film with {} bins, which holds {}", count,
+                                            opt_.width, opt_.height, opt_.spectralBins, sumCount()));
+  const size_t nb = static_cast<size_t>(opt_.spectralBins);
+  for (size_t p = 0; p < xyz_.size(); ++p, s += 4 + nb) {
+    xyz_[p] = Imath::V3d(s[0], s[1], s[2]);
+    weight_[p] = s[3];
+    std::copy(s + 4, s + 4 + nb, bins_.begin() + static_cast<std::ptrdiff_t>(p * nb));
+  }
+}
+
 }  // namespace spectral
 
 namespace spectral {

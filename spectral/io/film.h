@@ -132,6 +132,17 @@ class Film {
 
   // Adds another film's sums (same size and options; throws std::invalid_argument otherwise).
   void merge(const Film& other);
+  // Adds the sums of `window`, a smaller film whose pixel (0, 0) is this film's (x0, y0) and which
+  // lies inside it (same observer and bins; throws std::invalid_argument otherwise). The renderer
+  // composes its tiles so (renderer.h, "Tiles").
+  void addWindow(const Film& window, int x0, int y0);
+
+  // The raw per-pixel sums, for moving a film between processes (spectral/mpi): per pixel, in
+  // row order, X, Y, Z, the weight, then the bins. readSums takes what appendSums gave for a film
+  // of the same size and options; throws std::invalid_argument for a size that does not match.
+  size_t sumCount() const { return static_cast<size_t>(opt_.width) * opt_.height * (4 + static_cast<size_t>(opt_.spectralBins)); }
+  void appendSums(std::vector<double>& out) const;
+  void readSums(const double* sums, size_t count);
 
  private:
   // ±∞ → ±FLT_MAX; NaN stays NaN (std::clamp compares false both ways).

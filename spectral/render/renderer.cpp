@@ -12,6 +12,7 @@
 #include <cmath>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <mutex>
 #include <numeric>
@@ -22,6 +23,7 @@
 #include "camera.h"
 #include "pixel_filter.h"
 #include "pixel_strata.h"
+#include "tile_plan.h"
 #include "embree_scene.h"
 #include "../core/wavelength_counts.h"
 #include "integrator_factory.h"
@@ -155,14 +157,15 @@ Film Renderer::makeFilm() const {
 
 namespace {
 
-// Adds a sample at film position (fx, fy) to every pixel the filter reaches.
+// Adds a sample at image position (fx, fy) to every pixel the filter reaches, in a film whose
+// pixel (0, 0) is the image's (ox, oy) (a tile's window, tile_plan.h).
 template <int N>
-void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Prepared<N>& prep) {
+void splat(Film& film, int ox, int oy, const PixelFilter& f, float fx, float fy, const Film::Prepared<N>& prep) {
   const float r = f.radius();
-  const int xa = std::max(0, static_cast<int>(std::ceil(fx - 0.5f - r)));
-  const int xb = std::min(film.width() - 1, static_cast<int>(std::floor(fx - 0.5f + r)));
-  const int ya = std::max(0, static_cast<int>(std::ceil(fy - 0.5f - r)));
-  const int yb = std::min(film.height() - 1, static_cast<int>(std::floor(fy - 0.5f + r)));
+  const int xa = std::max(ox, static_cast<int>(std::ceil(fx - 0.5f - r)));
+  const int xb = std::min(ox + film.width() - 1, static_cast<int>(std::floor(fx - 0.5f + r)));
+  const int ya = std::max(oy, static_cast<int>(std::ceil(fy - 0.5f - r)));
+  const int yb = std::min(oy + film.height() - 1, static_cast<int>(std::floor(fy - 0.5f + r)));
   if (xa > xb || ya > yb) return;
   float gx[64];
   const int nx = std::min(xb - xa + 1, 64);
@@ -171,15 +174,15 @@ void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Pre
     const float gy = f.eval1D(static_cast<float>(y) + 0.5f - fy);
     if (gy == 0.0f) continue;
     for (int i = 0; i < nx; ++i)
-      if (gx[i] != 0.0f) film.addPrepared(xa + i, y, prep, gx[i] * gy);
+      if (gx[i] != 0.0f) film.addPrepared(xa + i - ox, y - oy, prep, gx[i] * gy);
   }
 }
 
 }  // namespace
 
 template <int N>
-RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& film, int x0, int y0, int x1,
-                                    int y1) const {
+RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& film, int ox, int oy, int x0, int y0,
+                                    int x1, int y1) const {
   const Integrator<N>& integrator = choice.integrator();
   RayCounters counters;
   const float invSpp = 1.0f / static_cast<float>(opt_.spp);
@@ -198,13 +201,13 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
       for (int s = 0; s < opt_.spp; ++s) {
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
                         static_cast<std::uint32_t>(s));
-        float ox = 0.5f, oy = 0.5f;
+        std::array<float, 2> offset{0.5f, 0.5f};  // the sample's position in the pixel
         sampler.setDimension(kSamplerDimPixel);
         if (opt_.pixelSampling != PixelSampling::Center) {
           const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
           const auto j = opt_.pixelSampling == PixelSampling::Jitter ? sampler.get2D() : std::array<float, 2>{0.5f, 0.5f};
-          ox = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
-          oy = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
+          offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
+          offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
         sampler.setDimension(kSamplerDimWavelength);
         const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
@@ -214,7 +217,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
             opt_.sampling == WavelengthSampling::Even
                 ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
                 : SampledWavelengths<N>::make(opt_.sampling, u);
-        const Ray ray = camera_->generateRay(static_cast<float>(x) + ox, static_cast<float>(y) + oy);
+        const Ray ray = camera_->generateRay(static_cast<float>(x) + offset[0], static_cast<float>(y) + offset[1]);
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         Film::Prepared<N> prep;
@@ -226,9 +229,9 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);
         }
         if (single)
-          film.addPrepared(x, y, prep, 1.0f);
+          film.addPrepared(x - ox, y - oy, prep, 1.0f);
         else
-          splat(film, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, prep);
+          splat(film, ox, oy, *filter_, static_cast<float>(x) + offset[0], static_cast<float>(y) + offset[1], prep);
       }
     }
   return counters;
@@ -245,61 +248,69 @@ RayCounters Renderer::renderRegion(Film& film, int x0, int y0, int x1, int y1) c
   return std::visit(
       [&](const auto& c) -> RayCounters {
         if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
-        else return renderRegionN(c, film, x0, y0, x1, y1);
+        else return renderRegionN(c, film, 0, 0, x0, y0, x1, y1);
       },
       integrators_->choice);
 }
 
+TilePlan Renderer::tilePlan() const {
+  const int reach = filter_->singlePixel() ? 0 : static_cast<int>(std::ceil(filter_->radius()));
+  return TilePlan(camera_->width(), camera_->height(), opt_.tileSize, reach);
+}
+
 template <int N>
-void Renderer::renderN(const IntegratorChoice<N>& integ, Film& film) {
-  // A filter that reaches beyond the pixel makes tiles write into their neighbours' pixels. The
-  // tiles are then rendered in four passes by the parity of their column and row: tiles of one
-  // pass are at least one tile apart, and a tile is at least 2·⌈r⌉ + 1 pixels wide, so no two
-  // of them write the same pixel; each pixel receives its sums in a fixed order (pass by pass,
-  // sample by sample), and the image is the same whatever the number of threads.
-  const bool single = filter_->singlePixel();
-  const int reach = single ? 0 : static_cast<int>(std::ceil(filter_->radius()));
-  const int ts = std::max(opt_.tileSize, 2 * reach + 1);
-  const int tilesX = (film.width() + ts - 1) / ts, tilesY = (film.height() + ts - 1) / ts;
-  const int tiles = tilesX * tilesY;
-  std::vector<std::vector<int>> passes(single ? 1 : 4);
-  for (int t = 0; t < tiles; ++t)
-    passes[single ? 0 : static_cast<size_t>((t % tilesX) % 2 + 2 * ((t / tilesX) % 2))].push_back(t);
-  ProgressBar progress(opt_.progress && isatty(STDERR_FILENO), tiles);
+RayCounters Renderer::renderTileN(const IntegratorChoice<N>& integ, const TilePlan& plan, int t, Film& window) const {
+  const PixelRect r = plan.tile(t), w = plan.window(t);
+  return renderRegionN(integ, window, w.x0, w.y0, r.x0, r.y0, r.x1, r.y1);
+}
+
+void Renderer::renderTiles(const std::vector<int>& tiles, const std::function<void(int, const Film&)>& done) {
+  const TilePlan plan = tilePlan();
+  FilmOptions fo = makeFilm().options();
+  ProgressBar progress(opt_.progress && isatty(STDERR_FILENO), static_cast<int>(tiles.size()));
   std::mutex countMutex;
   RayCounters total;
-
   tbb::task_arena arena(opt_.threads > 0 ? opt_.threads : tbb::task_arena::automatic);
   stats_.threads = arena.max_concurrency();
   arena.execute([&] {
-    for (const std::vector<int>& pass : passes)
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, pass.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
-        FtzDazScope ftz;  // each render thread, for as long as it renders
-        RayCounters local;
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          const int t = pass[i];
-          const int x0 = (t % tilesX) * ts, y0 = (t / tilesX) * ts;
-          local += renderRegionN(integ, film, x0, y0, std::min(x0 + ts, film.width()),
-                                    std::min(y0 + ts, film.height()));
-          progress.tick();
-        }
-        std::lock_guard<std::mutex> lock(countMutex);
-        total += local;
-      });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+      FtzDazScope ftz;  // each render thread, for as long as it renders
+      RayCounters local;
+      for (size_t i = range.begin(); i != range.end(); ++i) {
+        const int t = tiles[i];
+        const PixelRect w = plan.window(t);
+        FilmOptions wo = fo;
+        wo.width = w.width();
+        wo.height = w.height();
+        Film window(wo);
+        local += std::visit(
+            [&](const auto& c) -> RayCounters {
+              if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
+              else return renderTileN(c, plan, t, window);
+            },
+            integrators_->choice);
+        done(t, window);
+        progress.tick();
+      }
+      std::lock_guard<std::mutex> lock(countMutex);
+      total += local;
+    });
   });
   progress.finish();
-  stats_.rays = total;
+  stats_.rays += total;
 }
 
 Film Renderer::render() {
   Film film = makeFilm();
   const auto start = std::chrono::steady_clock::now();
-  std::visit(
-      [&](const auto& c) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
-        else renderN(c, film);
-      },
-      integrators_->choice);
+  const TilePlan plan = tilePlan();
+  stats_.rays = RayCounters{};
+  // Pass by pass (tile_plan.h): windows of one pass are disjoint, so they are added as they finish.
+  for (const std::vector<int>& pass : plan.passes())
+    renderTiles(pass, [&](int t, const Film& window) {
+      const PixelRect w = plan.window(t);
+      film.addWindow(window, w.x0, w.y0);
+    });
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return film;
 }

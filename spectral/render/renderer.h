@@ -6,7 +6,9 @@
 #pragma once
 #include <optional>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "../color/colorimetry.h"
 #include "../core/wavelengths.h"
@@ -14,6 +16,7 @@
 #include "../scene/scene.h"
 #include "integrator.h"
 #include "skip_options.h"
+#include "tile_plan.h"
 
 namespace spectral {
 
@@ -69,7 +72,16 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders the whole image into a new film of the camera's resolution (TBB over tiles).
+  //
+  // Tiles (tile_plan.h): each tile is rendered into a window film of its own and the windows are
+  // added to the film pass by pass, so the film is the same bit for bit however the tiles are
+  // shared out — among threads here, among processes in spectral/mpi/distributed_render.h.
   Film render();
+  // The tiles of this image and the order their windows are added in.
+  TilePlan tilePlan() const;
+  // Renders the given tiles (TBB) and hands each tile's window to `done` as it finishes, from the
+  // rendering thread (so `done` must be thread-safe). Adds the rays traced to stats().
+  void renderTiles(const std::vector<int>& tiles, const std::function<void(int tile, const Film& window)>& done);
   // Renders the pixels [x0, x1) × [y0, y1) into film on the calling thread alone and returns
   // the rays traced (the same per-pixel code as render(); benchmarks time it).
   RayCounters renderRegion(Film& film, int x0, int y0, int x1, int y1) const;
@@ -83,9 +95,11 @@ class Renderer {
 
  private:
   template <int N>
-  void renderN(const IntegratorChoice<N>& integrator, Film& film);
+  RayCounters renderTileN(const IntegratorChoice<N>& integrator, const TilePlan& plan, int tile, Film& window) const;
+  // Renders pixels [x0, x1) × [y0, y1) into `film`, whose pixel (0, 0) is the image's (ox, oy).
   template <int N>
-  RayCounters renderRegionN(const IntegratorChoice<N>& integrator, Film& film, int x0, int y0, int x1, int y1) const;
+  RayCounters renderRegionN(const IntegratorChoice<N>& integrator, Film& film, int ox, int oy, int x0, int y0, int x1,
+                            int y1) const;
 
   const Scene& scene_;
   RenderOptions opt_;
