@@ -31,3 +31,14 @@ foreach(_t OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
     endif()
   endif()
 endforeach()
+
+# MPI (optional, README.md "Scaling out"): `mpirun -np K spectral render …` shares a frame's
+# tiles among K processes. Debian's openmpi-bin + libopenmpi-dev; off, or not found: one process.
+option(SPECTRAL_MPI "render across processes with MPI when launched by mpirun" ON)
+if(SPECTRAL_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found: spectral renders in one process (install libopenmpi-dev for mpirun)")
+    set(SPECTRAL_MPI OFF)
+  endif()
+endif()

@@ -19,3 +19,16 @@ if ((${#missing[@]})); then
   apt-get update -q
   apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+# OpenMPI for `mpirun -np K spectral render` (spectral/mpi, tests/mpi): installed with its
+# recommended packages (hwloc's plugins, PMIx), as the tests were run with them.
+mpi=(openmpi-bin libopenmpi-dev)
+mpi_missing=()
+for p in "${mpi[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || mpi_missing+=("$p")
+done
+if ((${#mpi_missing[@]})); then
+  echo "install-deps: installing ${mpi_missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q "${mpi_missing[@]}"
+fi

@@ -44,8 +44,18 @@ target_link_libraries(spectral_render PUBLIC spectral_models spectral_scene spec
 spectral_layer(spectral_raster raster)
 target_link_libraries(spectral_raster PUBLIC spectral_render spectral_models spectral_scene spectral_io PRIVATE TBB::tbb)
 
+# mpi: one frame shared among the processes of `mpirun` (optional: SPECTRAL_MPI; without it, or
+# without mpirun, one process).
+add_library(spectral_mpi STATIC mpi/process_group_common.cpp mpi/distributed_render.cpp
+            $<IF:$<BOOL:${SPECTRAL_MPI}>,mpi/process_group_mpi.cpp,mpi/process_group_single.cpp>)
+target_include_directories(spectral_mpi PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spectral_mpi PUBLIC spectral_raster PRIVATE project_warnings fmt::fmt)
+if(SPECTRAL_MPI)
+  target_link_libraries(spectral_mpi PRIVATE MPI::MPI_CXX)
+endif()
+
 # The command line.
 file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(spectral ${_cli})
-target_link_libraries(spectral PRIVATE spectral_raster spectral_render spectral_io spectral_scene spectral_core CLI11::CLI11
+target_link_libraries(spectral PRIVATE spectral_mpi spectral_raster spectral_render spectral_io spectral_scene spectral_core CLI11::CLI11
                       nlohmann_json::nlohmann_json project_warnings)

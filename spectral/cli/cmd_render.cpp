@@ -22,6 +22,7 @@
 #include "commands.h"
 #include "spectral/color/colorimetry.h"
 #include "spectral/io/atomic_write.h"
+#include "spectral/mpi/distributed_render.h"
 #include "spectral/io/color_pipeline.h"
 #include "spectral/io/display_output.h"
 #include "spectral/io/exr_output.h"
@@ -140,7 +141,13 @@ int runRender(const RenderArgs& a) {
                              scene.render.adaptation);
   const ColorPipeline pipeline(co);
 
-  const RenderedFrame frame = renderFrame(scene, opt);  // ray tracer or rasteriser, by render.algorithm
+  // Ray tracer or rasteriser, by render.algorithm; under mpirun the ranks share the frame and
+  // rank 0 alone writes it (spectral/mpi/distributed_render.h).
+  const ProcessGroup& group = processGroup();
+  if (group.distributed())
+    std::fprintf(stderr, "spectral: %s: rendering %s (%s)\n", group.label().c_str(), a.scene.c_str(), renderPathName(scene).c_str());
+  const RenderedFrame frame = renderFrameShared(scene, opt, group);
+  if (group.rank != 0) return 0;
   const Film& film = frame.film;
 
   ImageBuffer xyz = film.xyzImage();
