@@ -9,7 +9,7 @@ if(_lib)
   file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   if(_cli)
     add_executable(compare ${_cli})
-    target_link_libraries(compare PRIVATE compare_lib CLI11::CLI11 project_warnings)
+    target_link_libraries(compare PRIVATE compare_lib spectral_mpi CLI11::CLI11 project_warnings)
   endif()
 endif()
 

@@ -46,8 +46,12 @@ target_link_libraries(spectral_raster PUBLIC spectral_render spectral_models spe
 
 # mpi: one frame shared among the processes of `mpirun` (optional: SPECTRAL_MPI; without it, or
 # without mpirun, one process).
-add_library(spectral_mpi STATIC mpi/process_group_common.cpp mpi/distributed_render.cpp
-            $<IF:$<BOOL:${SPECTRAL_MPI}>,mpi/process_group_mpi.cpp,mpi/process_group_single.cpp>)
+if(SPECTRAL_MPI)
+  set(_mpi_backend mpi/process_group_mpi.cpp mpi/work_queue_mpi.cpp)
+else()
+  set(_mpi_backend mpi/process_group_single.cpp mpi/work_queue_single.cpp)
+endif()
+add_library(spectral_mpi STATIC mpi/process_group_common.cpp mpi/distributed_render.cpp ${_mpi_backend})
 target_include_directories(spectral_mpi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectral_mpi PUBLIC spectral_raster PRIVATE project_warnings fmt::fmt)
 if(SPECTRAL_MPI)

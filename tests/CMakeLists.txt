@@ -57,13 +57,13 @@ if(TARGET compare)
   set_tests_properties(refscenes_suite PROPERTIES TIMEOUT 900)
 endif()
 
-# The MPI render (tests/mpi/mpi_render_test.sh): K = 1, 2, 3 ranks bitwise identical to one
+# The MPI render (tests/mpi/mpi_test.sh): K = 1, 2, 3 ranks bitwise identical to one
 # process; a killed rank ends the job with an error and no output. Only in builds with MPI.
-if(SPECTRAL_MPI AND TARGET spectral)
+if(SPECTRAL_MPI AND TARGET spectral AND TARGET compare)
   find_program(MPIRUN_PROGRAM mpirun)
   if(MPIRUN_PROGRAM)
-    add_test(NAME mpi_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_render_test.sh $<TARGET_FILE:spectral>
-             ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-    set_tests_properties(mpi_render PROPERTIES TIMEOUT 300)
+    add_test(NAME mpi_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh $<TARGET_FILE:spectral>
+             $<TARGET_FILE:compare> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(mpi_runs PROPERTIES TIMEOUT 300)
   endif()
 endif()

@@ -6,12 +6,17 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
+#include <numeric>
+#include <optional>
 
 #include "compare/lib/html_report.h"
+#include "compare/lib/index_row_codec.h"
 #include "compare/lib/text_files.h"
 #include "compare/lib/gl_translate.h"
 #include "compare/lib/pov_translate.h"
 #include "compare/lib/scene_compare.h"
+#include "spectral/mpi/process_group.h"
+#include "spectral/mpi/work_queue.h"
 #include "spectral/scene/scene_loader.h"
 
 namespace spectral::compare::cli {
@@ -51,6 +56,23 @@ int runOne(const RunArgs& a) {
   return r.report.row.status == RowStatus::Fail ? 3 : 0;
 }
 
+// What a scene costs to compare, roughly: pixels × samples (the order a distributed suite deals
+// scenes in, costliest first, so that no rank starts a long scene last). 0 when it does not load.
+double sceneCost(const fs::path& file, const SceneCompareOptions& opt) {
+  try {
+    const Scene s = loadScene(file.string());
+    const int spp = opt.spp > 0 ? opt.spp : s.comparison && s.comparison->spp > 0 ? s.comparison->spp : s.render.spp;
+    return static_cast<double>(s.camera.width) * s.camera.height * spp;
+  } catch (const std::exception&) {
+    return 0.0;  // its error is reported when it is compared
+  }
+}
+
+std::string suiteTitle(int finished, int total) {
+  return finished == total ? std::string("reference suite")
+                           : fmt::format("reference suite (partial: {} of {} scenes finished)", finished, total);
+}
+
 int runSuite(const RunArgs& a) {
   std::vector<fs::path> scenes;
   if (!fs::is_directory(a.scene)) throw std::runtime_error(fmt::format("'{}' is not a folder of scene files", a.scene));
@@ -58,24 +80,51 @@ int runSuite(const RunArgs& a) {
     if (e.is_regular_file() && e.path().extension() == ".json") scenes.push_back(e.path());
   std::sort(scenes.begin(), scenes.end());
   if (scenes.empty()) throw std::runtime_error(fmt::format("no *.json scene files in '{}'", a.scene));
-  std::vector<IndexRow> rows;
-  bool anyFail = false;
-  for (const auto& s : scenes) {
-    SceneCompareOptions opt = a.opt;
-    opt.outDir = a.out;
-    opt.quiet = true;
-    try {
-      const SceneCompareResult r = compareScene(s, opt);
-      rows.push_back(r.report.row);
-      anyFail |= r.report.row.status == RowStatus::Fail;
-      if (!a.opt.quiet) printRow(r.report.row, r.secondsOurs, r.referenceName, r.secondsPov);
-    } catch (const std::exception& e) {
-      rows.push_back(errorRow(s.stem().string(), e.what()));
-      anyFail = true;
-      if (!a.opt.quiet) std::printf("%-28s error     %s\n", s.stem().string().c_str(), e.what());
-    }
-    writeIndex(a.out, "reference suite", rows);  // kept current as the suite runs
+  const int n = static_cast<int>(scenes.size());
+
+  // One process: the scenes in name order. Under mpirun (spectral/mpi/work_queue.h): dealt out
+  // one per request, costliest first; every rank writes its scenes' pages, rank 0 the index.
+  const ProcessGroup& group = processGroup();
+  std::vector<int> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  if (group.distributed()) {
+    std::vector<double> cost;
+    for (const auto& s : scenes) cost.push_back(sceneCost(s, a.opt));
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return cost[static_cast<size_t>(x)] > cost[static_cast<size_t>(y)]; });
   }
+  std::vector<std::optional<IndexRow>> rows(static_cast<size_t>(n));
+  int finished = 0;
+  bool anyFail = false;
+  runWorkQueue(
+      group, n,
+      [&](int k) {
+        const fs::path& s = scenes[static_cast<size_t>(order[static_cast<size_t>(k)])];
+        SceneCompareOptions opt = a.opt;
+        opt.outDir = a.out;
+        opt.quiet = true;
+        IndexRow row;
+        try {
+          const SceneCompareResult r = compareScene(s, opt);
+          row = r.report.row;
+          if (!a.opt.quiet) printRow(row, r.secondsOurs, r.referenceName, r.secondsPov);
+        } catch (const std::exception& e) {
+          row = errorRow(s.stem().string(), e.what());
+          if (!a.opt.quiet) std::printf("%-28s error     %s\n", s.stem().string().c_str(), e.what());
+        }
+        std::fflush(stdout);
+        return encodeIndexRow(row);
+      },
+      [&](int k, int, const std::string& bytes) {
+        IndexRow row = decodeIndexRow(bytes);
+        anyFail |= row.status == RowStatus::Fail || row.status == RowStatus::Error;
+        rows[static_cast<size_t>(order[static_cast<size_t>(k)])] = std::move(row);
+        ++finished;
+        std::vector<IndexRow> done;  // in name order, as a single process writes them
+        for (const auto& r : rows)
+          if (r) done.push_back(*r);
+        writeIndex(a.out, suiteTitle(finished, n), done);  // kept current as the suite runs
+      });
+  if (group.rank != 0) return 0;  // rank 0 has the verdicts
   if (!a.opt.quiet) std::printf("report: %s\n", (fs::path(a.out) / "index.html").string().c_str());
   return anyFail ? 3 : 0;
 }

@@ -20,6 +20,7 @@
 #include "compare/lib/text_files.h"
 #include "compare/lib/image_metrics.h"
 #include "spectral/io/signal_cleanup.h"
+#include "spectral/mpi/process_group.h"
 
 namespace spectral::compare::cli {
 
@@ -158,10 +159,19 @@ void addImagesCommand(CLI::App& app) {
 
 int main(int argc, char** argv) {
   spectral::installSignalCleanup();  // temporaries of the files being written go on SIGINT/SIGTERM
+  // Under mpirun the ranks share a suite's scenes (spectral/mpi/work_queue.h); a plain run is one.
+  spectral::initProcessGroup(argc, argv);
+  const spectral::ProcessGroup& group = spectral::processGroup();
+  const std::string program = group.distributed() ? "compare (" + group.label() + ")" : "compare";
   CLI::App app{"compare: measures how far two renders are apart and writes a self-contained HTML report"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "compare 0.1.0");
   spectral::compare::cli::registerCommands(app);
-  if (const auto status = spectral::cli::runApp(app, "compare", argc, argv)) return *status;
-  return spectral::compare::cli::gExitCode;
+  const auto status = spectral::cli::runApp(app, program.c_str(), argc, argv);
+  const int rc = status ? *status : spectral::compare::cli::gExitCode;
+  // An error (1) on one rank ends the whole job, so that no rank waits for it; a missed agreement
+  // (3) is a result, returned after a normal end.
+  if (rc == 1 && group.distributed()) spectral::abortProcessGroup(rc);
+  spectral::finalizeProcessGroup();
+  return rc;
 }

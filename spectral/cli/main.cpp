@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   const auto status = spectral::cli::runApp(app, program.c_str(), argc, argv);
   const int rc = status ? *status : spectral::cli::exitCode();
   // A rank that fails ends the whole job: the others must not wait for its tiles.
-  if (rc != 0 && group.distributed()) spectral::abortProcessGroup(rc);
+  if (rc == 1 && group.distributed()) spectral::abortProcessGroup(rc);
   spectral::finalizeProcessGroup();
   return rc;
 }

@@ -2,6 +2,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 
@@ -17,8 +18,14 @@ bool builtWithMpi() { return true; }
 
 void initProcessGroup(int& argc, char**& argv) {
   if (g_initialised || !launchedByMpi()) return;
-  MPI_Init(&argc, &argv);
+  // SERIALIZED: the work queue's dealer thread makes rank 0's MPI calls while its main thread works.
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   g_initialised = true;
+  if (provided < MPI_THREAD_SERIALIZED) {
+    std::fprintf(stderr, "spectral: this MPI library does not offer MPI_THREAD_SERIALIZED (the work queue needs it)\n");
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
   // Errors in MPI calls end the job (the default handler); a rank that dies takes the job down
   // through the launcher, which names the rank.
   MPI_Comm_rank(MPI_COMM_WORLD, &g_group.rank);

@@ -1,0 +1,15 @@
+// An index row as bytes, for sending it from the rank that compared a scene to rank 0, which
+// writes the suite's index (`mpirun -np K compare suite`, spectral/mpi/work_queue.h). Exact: the
+// doubles travel as their bits, so the index is the one a single process writes.
+#pragma once
+#include <string>
+
+#include "html_report.h"
+
+namespace spectral::compare {
+
+std::string encodeIndexRow(const IndexRow& row);
+// Throws std::runtime_error for bytes that encodeIndexRow did not make.
+IndexRow decodeIndexRow(const std::string& bytes);
+
+}  // namespace spectral::compare
