@@ -149,6 +149,9 @@ int runRender(const RenderArgs& a) {
   const RenderedFrame frame = renderFrameShared(scene, opt, group);
   if (group.rank != 0) return 0;
   const Film& film = frame.film;
+  if (group.distributed() && !a.quiet)
+    std::fprintf(stderr, "spectral: %d ranks: %.3f s for the frame, %.2f MB of tile sums gathered on rank 0\n", group.size,
+                 frame.stats.seconds, static_cast<double>(frame.stats.bytesGathered) / 1e6);
 
   ImageBuffer xyz = film.xyzImage();
   if (adapt) adaptImage(xyz, *adapt);

@@ -71,6 +71,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
   frame.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   frame.stats.threads = renderer.stats().threads;
   frame.stats.rays = renderer.stats().rays;  // rank 0's own
+  frame.stats.bytesGathered = all.values.size() * sizeof(double);
   return frame;
 }
 

@@ -3,6 +3,7 @@
 // the ray tracer (spectral/render/renderer.h) for local, whitted and hall, the scan-line
 // rasteriser (raster_renderer.h) for flat, gouraud and phong.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,7 @@ struct FrameStats {
   int threads = 0;
   RayCounters rays;                      // rays traced (raster: shading points, no rays)
   std::optional<RasterCounters> raster;  // the raster path's counters, when it rendered
+  std::uint64_t bytesGathered = 0;       // under mpirun: the tile sums rank 0 received (spectral/mpi)
 };
 
 struct RenderedFrame {
