@@ -21,7 +21,13 @@ endif()
 
 # io: images in and out (OpenImageIO, OpenEXR), colour out through OpenColorIO, CSV.
 spectral_layer(spectral_io io)
-target_link_libraries(spectral_io PUBLIC spectral_core PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR spectral_ocio)
+target_link_libraries(spectral_io PUBLIC spectral_core PRIVATE OpenEXR::OpenEXR spectral_ocio ${CMAKE_DL_LIBS})
+# OpenImageIO (PNG/JPEG out, textures in) is a module of its own, loaded when a run needs it
+# (io/image_plugin.h): a render that needs neither does not load its ~240 shared libraries.
+add_library(spectral_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/io/oiio/oiio_module.cpp)
+target_link_libraries(spectral_oiio PRIVATE OpenImageIO::OpenImageIO project_warnings)
+set_target_properties(spectral_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
+add_dependencies(spectral_io spectral_oiio)
 target_compile_definitions(spectral_io PRIVATE SPECTRAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # scene: the JSON scene file, geometry, meshes.

@@ -1,6 +1,5 @@
 #include "display_output.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 
 #include "atomic_write.h"
 #include "film.h"
+#include "image_plugin.h"
 
 namespace spectral {
 
@@ -48,15 +48,11 @@ void writeImage8(const std::string& path, int width, int height, const std::vect
                  int jpegQuality, AtomicWriteSet* set) {
   if (width <= 0 || height <= 0 || rgb8.size() != static_cast<size_t>(width) * height * 3)
     throw std::invalid_argument(fmt::format("cannot write '{}': expected a non-empty {}x{} RGB image", path, width, height));
+  const ImagePlugin& oiio = imagePlugin();
   writeAtomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) throw std::runtime_error(fmt::format("no image writer for this extension ({})", OIIO::geterror()));
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("Compression", fmt::format("jpeg:{}", jpegQuality));
-    spec.attribute("CompressionQuality", jpegQuality);
-    if (!out->open(tmp, spec)) throw std::runtime_error(out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UINT8, rgb8.data())) throw std::runtime_error(out->geterror());
-    if (!out->close()) throw std::runtime_error(out->geterror());
+    std::string error;
+    oiio.write8(tmp.c_str(), width, height, rgb8.data(), jpegQuality, &error);
+    if (!error.empty()) throw std::runtime_error(error);
   }, set);
 }
 

@@ -18,7 +18,7 @@ class AtomicWriteSet;
 // rounding, from a hash of (x, y, channel) so the result is reproducible.
 std::vector<std::uint8_t> quantize8(const ImageBuffer& display, bool dither);
 
-// Writes 8-bit RGB through OpenImageIO; the format comes from the extension (.png, .jpg, ...).
+// Writes 8-bit RGB through OpenImageIO (the image module, image_plugin.h); the format comes from the extension (.png, .jpg, ...).
 // Atomic (see atomic_write.h); errors name the file. With a set, only written into it.
 void writeImage8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8,
                  int jpegQuality = 95, AtomicWriteSet* set = nullptr);

@@ -1,7 +1,6 @@
 #include "../core/text.h"
 #include "texture_image.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "../core/input_file.h"
+#include "image_plugin.h"
 
 namespace spectral {
 
@@ -29,26 +29,30 @@ RgbImage readRgbImage(const std::string& path) {
   } catch (const InputFileError& e) {
     throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, e.what()));
   }
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1)
+  // The spec first, so that an absurd size is refused before its pixels are allocated.
+  const ImagePlugin& oiio = imagePlugin();
+  ModuleImage spec;
+  std::string error;
+  oiio.read(path.c_str(), false, &spec, &error);
+  if (!error.empty()) throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, error));
+  if (spec.width < 1 || spec.height < 1 || spec.channels < 1 || spec.depth > 1)
     throw std::runtime_error(fmt::format("{}: expected a 2-D image with at least one channel ({} × {}, {} channels)", path,
-                                         spec.width, spec.height, spec.nchannels));
+                                         spec.width, spec.height, spec.channels));
   if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
     throw std::runtime_error(fmt::format("{}: {} × {} pixels is more than a texture may have (2^28)", path, spec.width,
                                          spec.height));
-  const int nc = spec.nchannels;
-  std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
-    throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, in->geterror()));
-  const std::string cs = lower(spec.get_string_attribute("oiio:ColorSpace"));
-  const bool isFloat = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+  ModuleImage file;
+  oiio.read(path.c_str(), true, &file, &error);
+  if (!error.empty()) throw std::runtime_error(fmt::format("{}: cannot read the image: {}", path, error));
+  if (file.width != spec.width || file.height != spec.height || file.channels != spec.channels)
+    throw std::runtime_error(fmt::format("{}: the image changed while it was read", path));
+  const int nc = file.channels;
+  const std::vector<float>& data = file.data;
+  const std::string cs = lower(file.colorSpace);
+  const bool isFloat = file.isFloat;
   const bool linearTag = cs == "linear" || cs.find("lin") == 0 || cs == "scene_linear";
   const bool srgbTag = cs == "srgb" || cs == "srgb_rec709_scene" || cs.find("srgb") != std::string::npos;
   const bool decode = srgbTag || (!isFloat && !linearTag);
-  in->close();
 
   RgbImage img;
   img.width = spec.width;

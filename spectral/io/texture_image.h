@@ -1,4 +1,4 @@
-// Image files read as linear RGB for textures (through OpenImageIO; its headers stay in the .cpp).
+// Image files read as linear RGB for textures (through OpenImageIO, in the image module: image_plugin.h).
 #pragma once
 #include <cstdint>
 #include <string>
