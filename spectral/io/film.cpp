@@ -30,6 +30,10 @@ Film::Film(const FilmOptions& o) : opt_(o), cmf_(o.observer) {
   const size_t n = static_cast<size_t>(o.width) * o.height;
   xyz_.assign(n, Imath::V3d(0.0));
   weight_.assign(n, 0.0);
+  if (o.moments) {
+    weight2_.assign(n, 0.0);
+    xyz2_.assign(n, Imath::V3d(0.0));
+  }
   bins_.assign(n * static_cast<size_t>(o.spectralBins), 0.0);
 }
 
@@ -46,6 +50,18 @@ void Film::addToBin(size_t p, float lambda, float value) {
   if (!(f >= 0.0f && f <= static_cast<float>(nb))) return;
   const int b = std::min(static_cast<int>(f), nb - 1);  // λ = 830 nm belongs to the last bin
   bins_[p * nb + b] += static_cast<double>(value) / binWidth();
+}
+
+Film::PixelSums Film::pixelSums(int x, int y) const {
+  const size_t p = static_cast<size_t>(y) * opt_.width + x;
+  PixelSums s;
+  s.xyz = xyz_[p];
+  s.weight = weight_[p];
+  if (opt_.moments) {
+    s.xyz2 = xyz2_[p];
+    s.weight2 = weight2_[p];
+  }
+  return s;
 }
 
 Imath::V3d Film::pixelXyz(int x, int y) const {
@@ -86,7 +102,8 @@ ImageBuffer Film::binImage() const {
 
 void Film::merge(const Film& other) {
   if (other.opt_.width != opt_.width || other.opt_.height != opt_.height ||
-      other.opt_.spectralBins != opt_.spectralBins || other.opt_.observer != opt_.observer)
+      other.opt_.spectralBins != opt_.spectralBins || other.opt_.observer != opt_.observer ||
+      other.opt_.moments != opt_.moments)
     throw std::invalid_argument(fmt::format("film: cannot merge a {}x{} film with {} bins into a {}x{} film with {} bins",
                                             other.opt_.width, other.opt_.height, other.opt_.spectralBins,
                                             opt_.width, opt_.height, opt_.spectralBins));
@@ -94,11 +111,15 @@ void Film::merge(const Film& other) {
     xyz_[i] += other.xyz_[i];
     weight_[i] += other.weight_[i];
   }
+  for (size_t i = 0; i < weight2_.size(); ++i) {
+    weight2_[i] += other.weight2_[i];
+    xyz2_[i] += other.xyz2_[i];
+  }
   for (size_t i = 0; i < bins_.size(); ++i) bins_[i] += other.bins_[i];
 }
 
 void Film::addWindow(const Film& w, int x0, int y0) {
-  if (w.opt_.spectralBins != opt_.spectralBins || w.opt_.observer != opt_.observer || x0 < 0 || y0 < 0 ||
+  if (w.opt_.spectralBins != opt_.spectralBins || w.opt_.observer != opt_.observer || w.opt_.moments != opt_.moments || x0 < 0 || y0 < 0 ||
       x0 + w.opt_.width > opt_.width || y0 + w.opt_.height > opt_.height)
     throw std::invalid_argument(fmt::format("film: a {}x{} window at ({}, {}) with {} bins does not fit a {}x{} film with {} bins",
                                             w.opt_.width, w.opt_.height, x0, y0, w.opt_.spectralBins, opt_.width,
@@ -110,6 +131,10 @@ void Film::addWindow(const Film& w, int x0, int y0) {
       const size_t p = static_cast<size_t>(y + y0) * opt_.width + (x + x0);
       xyz_[p] += w.xyz_[q];
       weight_[p] += w.weight_[q];
+      if (opt_.moments) {
+        weight2_[p] += w.weight2_[q];
+        xyz2_[p] += w.xyz2_[q];
+      }
       for (size_t b = 0; b < nb; ++b) bins_[p * nb + b] += w.bins_[q * nb + b];
     }
 }
@@ -119,6 +144,7 @@ void Film::appendSums(std::vector<double>& out) const {
   const size_t nb = static_cast<size_t>(opt_.spectralBins);
   for (size_t p = 0; p < xyz_.size(); ++p) {
     out.insert(out.end(), {xyz_[p].x, xyz_[p].y, xyz_[p].z, weight_[p]});
+    if (opt_.moments) out.insert(out.end(), {weight2_[p], xyz2_[p].x, xyz2_[p].y, xyz2_[p].z});
     out.insert(out.end(), bins_.begin() + static_cast<std::ptrdiff_t>(p * nb), bins_.begin() + static_cast<std::ptrdiff_t>((p + 1) * nb));
   }
 }
@@ -128,10 +154,15 @@ void Film::readSums(const double* s, size_t count) {
     throw std::invalid_argument(fmt::format("film: {} sums for a {}x{} film with {} bins, which holds {}", count,
                                             opt_.width, opt_.height, opt_.spectralBins, sumCount()));
   const size_t nb = static_cast<size_t>(opt_.spectralBins);
-  for (size_t p = 0; p < xyz_.size(); ++p, s += 4 + nb) {
+  const size_t m = opt_.moments ? 4 : 0;
+  for (size_t p = 0; p < xyz_.size(); ++p, s += sumsPerPixel()) {
     xyz_[p] = Imath::V3d(s[0], s[1], s[2]);
     weight_[p] = s[3];
-    std::copy(s + 4, s + 4 + nb, bins_.begin() + static_cast<std::ptrdiff_t>(p * nb));
+    if (m) {
+      weight2_[p] = s[4];
+      xyz2_[p] = Imath::V3d(s[5], s[6], s[7]);
+    }
+    std::copy(s + 4 + m, s + 4 + m + nb, bins_.begin() + static_cast<std::ptrdiff_t>(p * nb));
   }
 }
 

@@ -20,6 +20,9 @@ struct FilmOptions {
   int width = 0, height = 0;
   Observer observer = Observer::CIE1931_2deg;
   int spectralBins = 0;  // 0: none; else radiance in this many equal bins over 360–830 nm
+  // Second moments per pixel, Σw² and Σw·x² of the samples' XYZ x, for their standard error
+  // (spectral/render/path_pixel_error.h).
+  bool moments = false;
 };
 
 // Colour matching functions tabulated at 1 nm for fast look-up while rendering, normalised by
@@ -79,9 +82,8 @@ class Film {
       for (int i = 0; i < N; ++i)
         if (v[i] != 0.0f) addToBin(p, w.lambda[i], s * v[i]);
     }
-    xyz *= weight / N;
-    xyz_[p] += Imath::V3d(xyz.x, xyz.y, xyz.z);
-    weight_[p] += weight;
+    xyz /= static_cast<float>(N);
+    addXyz(p, xyz, weight);
   }
 
   // One sample's contribution computed once, for adding it to several pixels with a filter
@@ -112,9 +114,7 @@ class Film {
     if (opt_.spectralBins > 0)
       for (int i = 0; i < N; ++i)
         if (s.value[i] != 0.0f) addToBin(p, s.lambda[i], weight * s.value[i]);
-    const Imath::V3f xyz = s.xyz * weight;
-    xyz_[p] += Imath::V3d(xyz.x, xyz.y, xyz.z);
-    weight_[p] += weight;
+    addXyz(p, s.xyz, weight);
   }
 
   // Normalised XYZ of a pixel (sum / weight sum), Y = 1 for unit radiance.
@@ -124,6 +124,12 @@ class Film {
   float binCenter(int b) const;
   float binWidth() const;  // nm
   double weightSum(int x, int y) const { return weight_[static_cast<size_t>(y) * opt_.width + x]; }
+  // A pixel's raw sums: Σw·x (XYZ), Σw, and with options().moments Σw² and Σw·x² (else 0).
+  struct PixelSums {
+    Imath::V3d xyz{0.0}, xyz2{0.0};
+    double weight = 0.0, weight2 = 0.0;
+  };
+  PixelSums pixelSums(int x, int y) const;
 
   // The whole film as images: 3 channels X, Y, Z (normalised as pixelXyz), and spectralBins
   // channels of mean radiance. A pixel with weight sum 0 is 0, never NaN.
@@ -140,7 +146,10 @@ class Film {
   // The raw per-pixel sums, for moving a film between processes (spectral/mpi): per pixel, in
   // row order, X, Y, Z, the weight, then the bins. readSums takes what appendSums gave for a film
   // of the same size and options; throws std::invalid_argument for a size that does not match.
-  size_t sumCount() const { return static_cast<size_t>(opt_.width) * opt_.height * (4 + static_cast<size_t>(opt_.spectralBins)); }
+  size_t sumCount() const { return static_cast<size_t>(opt_.width) * opt_.height * sumsPerPixel(); }
+  // X, Y, Z, weight; then Σw², Σw·X², Σw·Y², Σw·Z² with moments; then the bins.
+  size_t sumsPerPixel() const { return sumsPerPixel(opt_); }
+  static size_t sumsPerPixel(const FilmOptions& o) { return 4 + (o.moments ? 4 : 0) + static_cast<size_t>(o.spectralBins); }
   void appendSums(std::vector<double>& out) const;
   void readSums(const double* sums, size_t count);
 
@@ -150,11 +159,24 @@ class Film {
     return std::clamp(v, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
   }
   void addToBin(size_t p, float lambda, float value);
+  // x: a sample's (1/N)·Σ L·cmf/pdf, before its weight.
+  void addXyz(size_t p, const Imath::V3f& x, float weight) {
+    const Imath::V3f wx = x * weight;
+    xyz_[p] += Imath::V3d(wx.x, wx.y, wx.z);
+    weight_[p] += weight;
+    if (opt_.moments) {
+      const double w = weight;
+      weight2_[p] += w * w;
+      xyz2_[p] += w * Imath::V3d(double(x.x) * x.x, double(x.y) * x.y, double(x.z) * x.z);
+    }
+  }
 
   FilmOptions opt_;
   CmfLookup cmf_;
   std::vector<Imath::V3d> xyz_;
   std::vector<double> weight_;
+  std::vector<double> weight2_;      // Σw² per pixel (moments only)
+  std::vector<Imath::V3d> xyz2_;     // Σw·x² per pixel (moments only)
   std::vector<double> bins_;  // spectralBins per pixel
 };
 

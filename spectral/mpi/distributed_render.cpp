@@ -50,7 +50,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
     size_t expected = 0;
     for (int t : tilesOfRank(plan, r, group.size)) {
       at[static_cast<size_t>(t)] = offset + expected;
-      expected += static_cast<size_t>(plan.window(t).width()) * plan.window(t).height() * (4 + static_cast<size_t>(wo.spectralBins));
+      expected += static_cast<size_t>(plan.window(t).width()) * plan.window(t).height() * Film::sumsPerPixel(wo);
     }
     const auto sent = static_cast<size_t>(all.counts[static_cast<size_t>(r)]);
     if (sent != expected)
