@@ -1,7 +1,9 @@
 // spectral render SCENE -o OUT.exr [--png OUT.png] [--spectral-exr OUT.exr] [--wavelengths N]
 //                [--spp N] [--seed S] [--threads N] [--quiet] [--ocio CONFIG] [--color-space CS]
 //                [--display D] [--view V] [--sampling visible|uniform|even] [--pixel jitter|center|grid]
-//                [--spectral-bins B]
+//                [--spectral-bins B] [--stderr-exr OUT.stderr.exr]
+// "algorithm": "path" also writes the per-pixel standard error (path_pixel_error.h) beside the
+// image, OUT.stderr.exr unless --stderr-exr names it, and prints the mean relative standard error.
 // Values given on the command line override the scene file's "render" block.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -35,7 +37,7 @@ namespace spectral::cli {
 namespace {
 
 struct RenderArgs {
-  std::string scene, exr, png, spectralExr;
+  std::string scene, exr, png, spectralExr, stderrExr;
   std::optional<int> wavelengths, spp, threads;
   std::optional<std::string> seed;  // checked by seedValidator
   std::optional<std::string> sampling;
@@ -105,6 +107,7 @@ int runRender(const RenderArgs& a) {
   requireExtension(a.exr, "-o", {".exr"});
   if (!a.png.empty()) requireExtension(a.png, "--png", {".png", ".jpg", ".jpeg"});
   if (!a.spectralExr.empty()) requireExtension(a.spectralExr, "--spectral-exr", {".exr"});
+  if (!a.stderrExr.empty()) requireExtension(a.stderrExr, "--stderr-exr", {".exr"});
   // Every output is checked before anything is rendered, written to a temporary beside its
   // target after the render, and the set is renamed into place only when all are written.
   AtomicWriteSet outputs;
@@ -113,6 +116,11 @@ int runRender(const RenderArgs& a) {
   if (!a.spectralExr.empty()) outputs.add(a.spectralExr);
 
   const Scene scene = loadScene(a.scene);
+  // The path tracer's standard errors: OUT.stderr.exr beside OUT.exr unless named.
+  std::string stderrExr = a.stderrExr;
+  if (stderrExr.empty() && scene.render.algorithm == GlobalAlgorithm::Path)
+    stderrExr = (std::filesystem::path(a.exr).parent_path() / (std::filesystem::path(a.exr).stem().string() + ".stderr.exr")).string();
+  if (!stderrExr.empty()) outputs.add(stderrExr);
 
   RenderOptions opt = RenderOptions::fromScene(scene.render);
   if (a.wavelengths) opt.wavelengths = *a.wavelengths;
@@ -123,6 +131,11 @@ int runRender(const RenderArgs& a) {
   opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : a.pixel == "grid" ? PixelSampling::Grid : PixelSampling::Jitter;
   opt.progress = !a.quiet;
   opt.spectralBins = a.spectralExr.empty() ? 0 : a.spectralBins;
+  if (!stderrExr.empty()) {
+    if (isRasterAlgorithm(scene.render.algorithm))
+      throw std::invalid_argument("--stderr-exr: the scan-line path keeps no per-pixel standard error (the ray tracer does)");
+    opt.pixelErrors = true;
+  }
 
   // The colour pipeline is built before rendering, so that a wrong colour space, display or view
   // fails at once rather than after the render.
@@ -156,7 +169,17 @@ int runRender(const RenderArgs& a) {
     for (int b = 0; b < film.options().spectralBins; ++b) wl.push_back(film.binCenter(b));
     writeSpectralExr(a.spectralExr, bins, wl, preview, pipeline.workingSpaceChromaticities(), &outputs);
   }
+  if (!stderrExr.empty() && frame.errors)
+    writeRgbExr(stderrExr, frame.errors->image(), std::nullopt,
+                {{"standardError", "R, G, B hold the standard errors of the pixel's CIE X, Y, Z (Y = 1 for unit radiance; "
+                              "spectral/render/path_pixel_error.h)"}},
+                &outputs);
   outputs.commit();
+  if (frame.errors && !a.quiet) {
+    std::fprintf(stderr, "standard error: mean relative %.3g %% (sum of sigma_Y / sum of Y over the image)%s\n",
+                 100.0 * frame.errors->meanRelativeError(),
+                 frame.errors->complete() ? "" : "; some pixels have fewer than 2 samples: their error is unknown (written as 0)");
+  }
 
   if (!a.quiet && isatty(STDERR_FILENO)) {
     const FrameStats& st = frame.stats;
@@ -187,6 +210,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->exr, "linear EXR in the working colour space")->required();
   cmd->add_option("--png", args->png, "display image (PNG or JPEG) through OpenColorIO");
   cmd->add_option("--spectral-exr", args->spectralExr, "spectral EXR (Fichet et al. 2021 layout)");
+  cmd->add_option("--stderr-exr", args->stderrExr,
+                  "per-pixel standard error of CIE X, Y, Z as R, G, B (path: OUT.stderr.exr by default)");
   cmd->add_option("--spectral-bins", args->spectralBins, "radiance bins of the spectral EXR over 360-830 nm")
       ->check(CLI::Range(1, 471));
   cmd->add_option("--wavelengths", args->wavelengths, "wavelengths per ray: " + supportedWavelengthCountsText())

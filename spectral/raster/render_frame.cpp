@@ -16,7 +16,7 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
     st.threads = r.stats().threads;
     st.rays = r.stats().rays;
     st.raster = r.stats().raster;
-    return {std::move(film), st};
+    return {std::move(film), st, nullptr};
   }
   Renderer r(scene, options);
   Film film = r.render();
@@ -24,7 +24,7 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
   st.seconds = r.stats().seconds;
   st.threads = r.stats().threads;
   st.rays = r.stats().rays;
-  return {std::move(film), st};
+  return {std::move(film), st, r.takePixelErrors()};
 }
 
 std::string renderPathName(const Scene& scene) {

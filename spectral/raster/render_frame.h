@@ -3,11 +3,13 @@
 // the ray tracer (spectral/render/renderer.h) for local, whitted and hall, the scan-line
 // rasteriser (raster_renderer.h) for flat, gouraud and phong.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "raster_renderer.h"
 #include "spectral/io/film.h"
+#include "spectral/render/path_pixel_error.h"
 #include "spectral/render/renderer.h"
 #include "spectral/render/scene_analysis.h"
 #include "spectral/scene/scene.h"
@@ -24,6 +26,9 @@ struct FrameStats {
 struct RenderedFrame {
   Film film;
   FrameStats stats;
+  // The per-pixel standard errors when the options asked for them (ray tracer only;
+  // spectral/render/path_pixel_error.h), else null.
+  std::shared_ptr<const PixelErrorFilm> errors;
 };
 
 // Throws std::invalid_argument for a scene or options the chosen path cannot render.

@@ -2,6 +2,7 @@
 
 #include "hall_integrator.h"
 #include "local_transparency_integrator.h"
+#include "path_integrator.h"
 #include "whitted_integrator.h"
 
 namespace spectral {
@@ -17,6 +18,7 @@ std::unique_ptr<Integrator<N>> makeGlobalIntegrator(const Scene& scene, const Em
   switch (scene.render.algorithm) {
     case GlobalAlgorithm::Whitted: return std::make_unique<WhittedIntegrator<N>>(scene, geometry, skip);
     case GlobalAlgorithm::Hall: return std::make_unique<HallIntegrator<N>>(scene, geometry, skip);
+    case GlobalAlgorithm::Path: return std::make_unique<PathIntegrator<N>>(scene, geometry);  // path_integrator.h
     default: break;  // local (the raster algorithms never reach the ray tracer's integrators)
   }
   if (sceneTransmits(scene)) return std::make_unique<LocalTransparencyIntegrator<N>>(scene, geometry, skip);

@@ -20,6 +20,7 @@
 #include <variant>
 
 #include "camera.h"
+#include "path_pixel_error.h"
 #include "pixel_filter.h"
 #include "pixel_strata.h"
 #include "embree_scene.h"
@@ -100,6 +101,7 @@ RenderOptions RenderOptions::fromScene(const RenderSettings& s) {
   o.seed = s.seed;
   o.sampling = s.sampling;
   o.filter = s.filter;
+  o.pixelErrors = s.algorithm == GlobalAlgorithm::Path;
   return o;
 }
 
@@ -157,7 +159,7 @@ namespace {
 
 // Adds a sample at film position (fx, fy) to every pixel the filter reaches.
 template <int N>
-void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Prepared<N>& prep) {
+void splat(Film& film, PixelErrorFilm* errors, const PixelFilter& f, float fx, float fy, const Film::Prepared<N>& prep) {
   const float r = f.radius();
   const int xa = std::max(0, static_cast<int>(std::ceil(fx - 0.5f - r)));
   const int xb = std::min(film.width() - 1, static_cast<int>(std::floor(fx - 0.5f + r)));
@@ -171,15 +173,18 @@ void splat(Film& film, const PixelFilter& f, float fx, float fy, const Film::Pre
     const float gy = f.eval1D(static_cast<float>(y) + 0.5f - fy);
     if (gy == 0.0f) continue;
     for (int i = 0; i < nx; ++i)
-      if (gx[i] != 0.0f) film.addPrepared(xa + i, y, prep, gx[i] * gy);
+      if (gx[i] != 0.0f) {
+        film.addPrepared(xa + i, y, prep, gx[i] * gy);
+        if (errors) errors->add(xa + i, y, prep.xyz, gx[i] * gy);
+      }
   }
 }
 
 }  // namespace
 
 template <int N>
-RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& film, int x0, int y0, int x1,
-                                    int y1) const {
+RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& film, PixelErrorFilm* errors, int x0,
+                                    int y0, int x1, int y1) const {
   const Integrator<N>& integrator = choice.integrator();
   RayCounters counters;
   const float invSpp = 1.0f / static_cast<float>(opt_.spp);
@@ -225,10 +230,12 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         } else {
           prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);
         }
-        if (single)
+        if (single) {
           film.addPrepared(x, y, prep, 1.0f);
-        else
-          splat(film, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, prep);
+          if (errors) errors->add(x, y, prep.xyz, 1.0f);
+        } else {
+          splat(film, errors, *filter_, static_cast<float>(x) + ox, static_cast<float>(y) + oy, prep);
+        }
       }
     }
   return counters;
@@ -245,7 +252,7 @@ RayCounters Renderer::renderRegion(Film& film, int x0, int y0, int x1, int y1) c
   return std::visit(
       [&](const auto& c) -> RayCounters {
         if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) throw std::logic_error("render: no integrator");
-        else return renderRegionN(c, film, x0, y0, x1, y1);
+        else return renderRegionN(c, film, nullptr, x0, y0, x1, y1);
       },
       integrators_->choice);
 }
@@ -279,7 +286,7 @@ void Renderer::renderN(const IntegratorChoice<N>& integ, Film& film) {
         for (size_t i = r.begin(); i != r.end(); ++i) {
           const int t = pass[i];
           const int x0 = (t % tilesX) * ts, y0 = (t / tilesX) * ts;
-          local += renderRegionN(integ, film, x0, y0, std::min(x0 + ts, film.width()),
+          local += renderRegionN(integ, film, errors_.get(), x0, y0, std::min(x0 + ts, film.width()),
                                     std::min(y0 + ts, film.height()));
           progress.tick();
         }
@@ -291,8 +298,12 @@ void Renderer::renderN(const IntegratorChoice<N>& integ, Film& film) {
   stats_.rays = total;
 }
 
+std::unique_ptr<PixelErrorFilm> Renderer::takePixelErrors() { return std::move(errors_); }
+
 Film Renderer::render() {
   Film film = makeFilm();
+  errors_.reset();
+  if (opt_.pixelErrors) errors_ = std::make_unique<PixelErrorFilm>(film.width(), film.height());
   const auto start = std::chrono::steady_clock::now();
   std::visit(
       [&](const auto& c) {

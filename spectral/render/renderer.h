@@ -20,6 +20,7 @@ namespace spectral {
 class EmbreeScene;
 class PinholeCamera;
 class PixelFilter;
+class PixelErrorFilm;
 template <int N>
 struct IntegratorChoice;
 
@@ -48,6 +49,9 @@ struct RenderOptions {
   // divisor of spp not above √spp (16 → 4 × 4, 8 → 2 × 4, a prime p → 1 × p), one jittered
   // sample per stratum.
   PixelFilterSpec filter;
+  // Per-pixel standard error of the estimate (path_pixel_error.h) kept beside the film; on by
+  // default for "algorithm": "path".
+  bool pixelErrors = false;
 
   // The scene file's "render" block (wavelengths, spp, seed, sampling, filter); the rest default.
   static RenderOptions fromScene(const RenderSettings& s);
@@ -75,6 +79,9 @@ class Renderer {
   RayCounters renderRegion(Film& film, int x0, int y0, int x1, int y1) const;
   // A film of the camera's resolution with the options' observer and bins.
   Film makeFilm() const;
+  // The last render()'s per-pixel standard errors when options().pixelErrors (else nullptr);
+  // the caller takes them.
+  std::unique_ptr<PixelErrorFilm> takePixelErrors();
 
   const RenderOptions& options() const { return opt_; }
   const RenderStats& stats() const { return stats_; }
@@ -85,7 +92,8 @@ class Renderer {
   template <int N>
   void renderN(const IntegratorChoice<N>& integrator, Film& film);
   template <int N>
-  RayCounters renderRegionN(const IntegratorChoice<N>& integrator, Film& film, int x0, int y0, int x1, int y1) const;
+  RayCounters renderRegionN(const IntegratorChoice<N>& integrator, Film& film, PixelErrorFilm* errors, int x0, int y0,
+                            int x1, int y1) const;
 
   const Scene& scene_;
   RenderOptions opt_;
@@ -99,6 +107,7 @@ class Renderer {
   // the exact colour of a sample per unit of its radiance L₁; computed once.
   std::optional<Imath::V3f> separableXyz_;
   RenderStats stats_;
+  std::unique_ptr<PixelErrorFilm> errors_;
 };
 
 // The sampler dimensions the renderer uses before handing a sampler to the integrator.

@@ -1,6 +1,8 @@
 // The render settings of the global models and of antialiasing (FORMAT.md, "render"): which
 // algorithm renders the scene, the adaptive termination threshold, and the pixel reconstruction
 // filter. Parsed by render_algorithm_keys.cpp.
+// "path": the spectral Monte-Carlo path tracer of physical light transport (spectral/render/
+// path_integrator.h; FORMAT.md, "Physical units").
 #pragma once
 
 namespace spectral {
@@ -8,7 +10,7 @@ namespace spectral {
 // The algorithm that renders the scene: the ray-traced path (spectral/models/README.md, "Local
 // models" and "Global models": local, Whitted, Hall) or the scan-line path (spectral/raster:
 // flat, Gouraud, Phong and fast Phong shading). The order is the scene file's list (render_algorithm_keys.cpp).
-enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong };
+enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong, Path };
 
 inline const char* globalAlgorithmName(GlobalAlgorithm a) {
   switch (a) {
@@ -19,6 +21,7 @@ inline const char* globalAlgorithmName(GlobalAlgorithm a) {
     case GlobalAlgorithm::Gouraud: return "gouraud";
     case GlobalAlgorithm::Phong: return "phong";
     case GlobalAlgorithm::FastPhong: return "fast-phong";
+    case GlobalAlgorithm::Path: return "path";
   }
   return "?";
 }

@@ -2,13 +2,14 @@
 
 #include "render_algorithm_keys.h"
 #include "json_locator.h"
+#include "path_settings_keys.h"
 
 namespace spectral {
 
 namespace {
 
 // In GlobalAlgorithm's order (global_settings.h).
-const std::vector<std::string> kAlgorithms{"local", "whitted", "hall", "flat", "gouraud", "phong", "fast-phong"};
+const std::vector<std::string> kAlgorithms{"local", "whitted", "hall", "flat", "gouraud", "phong", "fast-phong", "path"};
 const std::vector<std::string> kFilters{"box", "gaussian", "mitchell"};
 
 // Filter radii are limited so that a typo cannot make every sample touch the whole image.
@@ -85,6 +86,7 @@ void parseAlgorithmRenderKeys(const ObjectReader& r, RenderSettings& rs) {
   if (const auto* v = r.find("interpolation"))
     rs.raster.interpolation = readChoice(*v, r.path("interpolation"), {"screen", "perspective"}) == 0 ? RasterInterpolation::Screen
                                                                                                       : RasterInterpolation::Perspective;
+  parsePathRenderKeys(r, rs);  // render.path (path_settings_keys.cpp)
 }
 
 }  // namespace spectral

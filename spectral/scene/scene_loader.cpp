@@ -9,6 +9,7 @@
 #include "../core/input_file.h"
 #include "json_document.h"
 #include "json_locator.h"
+#include "path_reflectance_check.h"
 #include "render_algorithm_keys.h"
 #include "json_reader.h"
 #include "obj_mesh.h"
@@ -96,6 +97,7 @@ class Builder {
     if (const auto* rs = r.find("render")) s.render = render(*rs, r.path("render"));
     if (const auto* f = r.find("fog")) s.fog = parseFog(*f, r.path("fog"), parts_);
     s.spectra = spectra_.allNamed();
+    if (s.render.algorithm == GlobalAlgorithm::Path) checkPhysicalReflectances(s);  // k_d ≤ 1 (path_reflectance_check.h)
     return s;
   }
 
