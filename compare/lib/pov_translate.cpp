@@ -6,6 +6,7 @@
 
 #include "pov_lights.h"
 #include "pov_materials.h"
+#include "pov_physical.h"
 #include "pov_sdl.h"
 #include "spectral/color/rgb_colorspace.h"
 #include "spectrum_rgb.h"
@@ -97,8 +98,18 @@ std::string shapeGeometry(const spectral::Shape& s, bool uv) {
 
 }  // namespace
 
-PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOptions& opt) {
+PovTranslation translateToPov(const spectral::Scene& source, const PovTranslateOptions& optIn) {
   PovTranslation t;
+  // The physical algorithms (path, radiosity) against POV-Ray's radiosity, in physical units
+  // (pov_physical.h): the scene with its lights scaled by 1/π and its ambient light removed.
+  const bool physical = isPhysicalAlgorithm(source.render.algorithm);
+  PovTranslateOptions opt = optIn;
+  const spectral::Scene scene = physical ? povPhysicalScene(source) : source;
+  std::vector<bool> noRadiosity(scene.shapes.size(), false);
+  if (physical) {
+    if (!opt.radiosity) opt.radiosity = convergedPovRadiosity(source);
+    noRadiosity = povPhysicalNoRadiosity(source, t.fidelity);
+  }
   const spectral::RgbColorSpace& cs =
       spectral::colorSpace(opt.colorSpace.empty() ? scene.render.colorSpace : opt.colorSpace);
   t.width = scene.camera.width;
@@ -115,9 +126,11 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
   if (opt.radiosity) {
     const PovRadiosity& r = *opt.radiosity;
     radiosity = fmt::format(
-        "  radiosity {{\n    count {}\n    recursion_limit {}\n    error_bound {:.7g}\n    pretrace_start 0.08\n"
-        "    pretrace_end {:.7g}\n    brightness {:.7g}\n    always_sample off\n  }}\n",
-        r.count, r.recursionLimit, r.errorBound, r.pretraceEnd, r.brightness);
+        "  radiosity {{\n    count {}\n    recursion_limit {}\n    error_bound {:.7g}\n    pretrace_start {:.7g}\n"
+        "    pretrace_end {:.7g}\n    brightness {:.7g}\n    nearest_count {}\n    low_error_factor {:.7g}\n"
+        "    minimum_reuse {:.7g}\n    gray_threshold 0\n    always_sample off\n  }}\n",
+        r.count, r.recursionLimit, r.errorBound, r.pretraceStart, r.pretraceEnd, r.brightness, r.nearestCount,
+        r.lowErrorFactor, r.minimumReuse);
     t.fidelity.add("radiosity", Fidelity::Approximate,
                    fmt::format("POV-Ray's radiosity ({} samples, {} bounces, error bound {:.3g}): irradiance caching, "
                                "its ambient term replaces ambient_light",
@@ -143,6 +156,7 @@ PovTranslation translateToPov(const spectral::Scene& scene, const PovTranslateOp
     o << "// " << s.name << "\n" << geometry << "  " << look.texture << "\n";
     if (!look.interior.empty()) o << "  " << look.interior << "\n";
     if (look.transparent) o << "  no_shadow\n";
+    if (noRadiosity[static_cast<size_t>(&s - scene.shapes.data())]) o << "  no_radiosity\n";
     o << "}\n";
     if (look.transparent) o << "// " << s.name << ": opaque shadow twin\n" << geometry << "  " << povShadowTwinModifiers() << "}\n";
   }

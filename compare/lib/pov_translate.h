@@ -13,14 +13,19 @@
 namespace spectral::compare {
 
 // POV-Ray's radiosity (global_settings { radiosity { … } }), for comparing diffuse
-// interreflection against our radiosity path once it exists. POV-Ray then takes the ambient
-// term from the gathered light instead of ambient_light (3.7 semantics).
+// interreflection against our physical algorithms ("path", "radiosity": pov_physical.h has the
+// settings measured to converge and the unit conversion). POV-Ray then takes the ambient term
+// from the gathered light instead of ambient_light (3.7 semantics).
 struct PovRadiosity {
   int count = 400;            // samples per gather
   int recursionLimit = 3;     // bounces
   double errorBound = 0.5;
+  double pretraceStart = 0.08;  // size of the first pretrace pass's blocks, a fraction of the image
   double pretraceEnd = 0.01;  // size of the last pretrace pass's blocks, a fraction of the image
   double brightness = 1.0;
+  int nearestCount = 5;       // cached samples blended per point (POV-Ray's default 5, at most 20)
+  double lowErrorFactor = 0.5;  // error_bound × this in the pretrace (POV-Ray's default)
+  double minimumReuse = 0.015;  // POV-Ray's default
 };
 
 struct PovTranslateOptions {

@@ -64,6 +64,17 @@ void describeGlobalModels(const Scene& scene, std::vector<std::string>& uses, st
       transparent.push_back(fmt::format("{} ({})", m.name, transparencyName(o.transparency)));
     if (o.hallTransmission == HallTransmissionCoefficient::Kt) hallKt.push_back(m.name);
   }
+  if (r.algorithm == GlobalAlgorithm::Path) {  // the path tracer (path_integrator.h): physical units
+    uses.push_back(fmt::format("algorithm: path (spectral Monte-Carlo path tracer, max depth {}, Russian roulette from "
+                               "bounce {}{})",
+                               r.maxDepth, r.path.rouletteDepth,
+                               r.path.preset == PathPreset::Reference ? ", the reference preset" : ""));
+    uses.push_back("physical units: k_d is the diffuse reflectance ρ(λ) ≤ 1, a surface reflects ρ·E/π; only the diffuse "
+                   "part is used (k_s, k_t and the local model ignored: Lambertian transport); emission is radiance, an "
+                   "area light M/π (its stand-in shape counted once with it); ambient lights ignored (not a physical source)");
+    skips.push_back("ambient light: all (not a physical source)");
+    return;
+  }
   uses.push_back(fmt::format("algorithm: {}{}", globalAlgorithmName(r.algorithm),
                              global ? fmt::format(" (max depth {}, adaptive termination below path weight {})", r.maxDepth,
                                                   r.threshold)
