@@ -19,7 +19,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
   if (!group.distributed()) return renderFrame(scene, options);
   if (isRasterAlgorithm(scene.render.algorithm)) {
     if (group.rank == 0) return renderFrame(scene, options);
-    return {Film(FilmOptions{1, 1, options.observer, 0}), {}};
+    return {Film(FilmOptions{1, 1, options.observer, 0}), {}, nullptr};
   }
   const auto start = std::chrono::steady_clock::now();
   Renderer renderer(scene, options);
@@ -39,7 +39,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
   for (const auto& [t, sums] : windows) packed.insert(packed.end(), sums.begin(), sums.end());
   const Gathered all = gatherToRoot(packed);
 
-  RenderedFrame frame{Film(FilmOptions{1, 1, options.observer, 0}), {}};
+  RenderedFrame frame{Film(FilmOptions{1, 1, options.observer, 0}), {}, nullptr};
   if (group.rank != 0) return frame;
   // Where each tile's window lies in the gathered values: rank r's tiles follow each other in
   // ascending order, their sizes known from the plan.
@@ -67,6 +67,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
       window.readSums(all.values.data() + at[static_cast<size_t>(t)], window.sumCount());
       film.addWindow(window, w.x0, w.y0);
     }
+  if (film.options().moments) frame.errors = std::make_shared<PixelErrorFilm>(film);
   frame.film = std::move(film);
   frame.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   frame.stats.threads = renderer.stats().threads;

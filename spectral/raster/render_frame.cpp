@@ -16,7 +16,7 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
     st.threads = r.stats().threads;
     st.rays = r.stats().rays;
     st.raster = r.stats().raster;
-    return {std::move(film), st};
+    return {std::move(film), st, nullptr};
   }
   Renderer r(scene, options);
   Film film = r.render();
@@ -24,7 +24,9 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
   st.seconds = r.stats().seconds;
   st.threads = r.stats().threads;
   st.rays = r.stats().rays;
-  return {std::move(film), st};
+  std::shared_ptr<const PixelErrorFilm> errors;
+  if (film.options().moments) errors = std::make_shared<PixelErrorFilm>(film);
+  return {std::move(film), st, std::move(errors)};
 }
 
 std::string renderPathName(const Scene& scene) {

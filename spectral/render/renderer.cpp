@@ -102,6 +102,7 @@ RenderOptions RenderOptions::fromScene(const RenderSettings& s) {
   o.seed = s.seed;
   o.sampling = s.sampling;
   o.filter = s.filter;
+  o.pixelErrors = s.algorithm == GlobalAlgorithm::Path;
   return o;
 }
 
@@ -152,6 +153,7 @@ Film Renderer::makeFilm() const {
   fo.height = camera_->height();
   fo.observer = opt_.observer;
   fo.spectralBins = opt_.spectralBins;
+  fo.moments = opt_.pixelErrors;  // the per-pixel standard error (path_pixel_error.h)
   return Film(fo);
 }
 

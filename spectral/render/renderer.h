@@ -51,6 +51,9 @@ struct RenderOptions {
   // divisor of spp not above √spp (16 → 4 × 4, 8 → 2 × 4, a prime p → 1 × p), one jittered
   // sample per stratum.
   PixelFilterSpec filter;
+  // Per-pixel standard error of the estimate (path_pixel_error.h): the film keeps second moments; on by
+  // default for "algorithm": "path".
+  bool pixelErrors = false;
 
   // The scene file's "render" block (wavelengths, spp, seed, sampling, filter); the rest default.
   static RenderOptions fromScene(const RenderSettings& s);

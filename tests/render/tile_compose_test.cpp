@@ -24,6 +24,7 @@ RenderOptions options(const PixelFilterSpec& f, int threads) {
   o.progress = false;
   o.tileSize = 8;
   o.spectralBins = 6;
+  o.pixelErrors = true;  // the second moments travel with the windows too
   return o;
 }
 
