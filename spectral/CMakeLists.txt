@@ -44,8 +44,13 @@ target_link_libraries(spectral_render PUBLIC spectral_models spectral_scene spec
 spectral_layer(spectral_raster raster)
 target_link_libraries(spectral_raster PUBLIC spectral_render spectral_models spectral_scene spectral_io PRIVATE TBB::tbb)
 
+# radiosity: the finite-element radiosity solver (Embree for visibility, the raster layer to display).
+spectral_layer(spectral_radiosity radiosity)
+target_link_libraries(spectral_radiosity PUBLIC spectral_raster spectral_render spectral_models spectral_scene spectral_io
+                      PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json fmt::fmt)
+
 # The command line.
 file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(spectral ${_cli})
-target_link_libraries(spectral PRIVATE spectral_raster spectral_render spectral_io spectral_scene spectral_core CLI11::CLI11
+target_link_libraries(spectral PRIVATE spectral_radiosity spectral_raster spectral_render spectral_io spectral_scene spectral_core CLI11::CLI11
                       nlohmann_json::nlohmann_json project_warnings)

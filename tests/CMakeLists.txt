@@ -8,7 +8,7 @@ foreach(_d ${_dirs})
     file(GLOB _src CONFIGURE_DEPENDS ${_d}/*_test.cpp)
     if(_src)
       add_executable(test_${_name} ${_src})
-      target_link_libraries(test_${_name} PRIVATE spectral_raster spectral_render spectral_scene spectral_io spectral_core
+      target_link_libraries(test_${_name} PRIVATE spectral_radiosity spectral_raster spectral_render spectral_scene spectral_io spectral_core
                             GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json project_warnings)
       if(TARGET compare_lib)
         target_link_libraries(test_${_name} PRIVATE compare_lib)

@@ -8,7 +8,7 @@ namespace spectral {
 // The algorithm that renders the scene: the ray-traced path (spectral/models/README.md, "Local
 // models" and "Global models": local, Whitted, Hall) or the scan-line path (spectral/raster:
 // flat, Gouraud, Phong and fast Phong shading). The order is the scene file's list (render_algorithm_keys.cpp).
-enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong };
+enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong, Radiosity };
 
 inline const char* globalAlgorithmName(GlobalAlgorithm a) {
   switch (a) {
@@ -19,6 +19,7 @@ inline const char* globalAlgorithmName(GlobalAlgorithm a) {
     case GlobalAlgorithm::Gouraud: return "gouraud";
     case GlobalAlgorithm::Phong: return "phong";
     case GlobalAlgorithm::FastPhong: return "fast-phong";
+    case GlobalAlgorithm::Radiosity: return "radiosity";
   }
   return "?";
 }

@@ -8,7 +8,7 @@ namespace spectral {
 namespace {
 
 // In GlobalAlgorithm's order (global_settings.h).
-const std::vector<std::string> kAlgorithms{"local", "whitted", "hall", "flat", "gouraud", "phong", "fast-phong"};
+const std::vector<std::string> kAlgorithms{"local", "whitted", "hall", "flat", "gouraud", "phong", "fast-phong", "radiosity"};
 const std::vector<std::string> kFilters{"box", "gaussian", "mitchell"};
 
 // Filter radii are limited so that a typo cannot make every sample touch the whole image.
@@ -66,6 +66,26 @@ TessellationOptions tessellationOptions(const Json& j, const std::string& p) {
   return t;
 }
 
+// render.radiosity: {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient"}.
+RadiositySettings radiositySettings(const Json& j, const std::string& p) {
+  const ObjectReader r(j, p, "the radiosity settings", {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient"});
+  RadiositySettings s;
+  if (const auto* v = r.find("elements")) s.elements = static_cast<int>(readInteger(*v, r.path("elements"), 0, 1000000));
+  if (const auto* v = r.find("max_edge")) s.maxEdge = readNonNegative(*v, r.path("max_edge"));
+  if (const auto* v = r.find("threshold")) {
+    s.threshold = readPositive(*v, r.path("threshold"));
+    if (!(s.threshold < 1.0f))
+      failAt(r.path("threshold"), fmt::format("expected the residual (unshot power over emitted power) to stop at, 0 < t < 1, found {}", s.threshold));
+  }
+  if (const auto* v = r.find("max_iterations")) s.maxIterations = static_cast<int>(readInteger(*v, r.path("max_iterations"), 1, 100000000));
+  if (const auto* v = r.find("solver")) {
+    static const RadiositySolver k[] = {RadiositySolver::Progressive, RadiositySolver::GaussSeidel, RadiositySolver::Jacobi};
+    s.solver = k[readChoice(*v, r.path("solver"), {"progressive", "gauss-seidel", "jacobi"})];
+  }
+  if (const auto* v = r.find("ambient")) s.ambient = readBool(*v, r.path("ambient"));
+  return s;
+}
+
 }  // namespace
 
 void parseAlgorithmRenderKeys(const ObjectReader& r, RenderSettings& rs) {
@@ -82,6 +102,7 @@ void parseAlgorithmRenderKeys(const ObjectReader& r, RenderSettings& rs) {
   if (const auto* v = r.find("dispersion"))
     rs.dispersion = readChoice(*v, r.path("dispersion"), {"hero", "split"}) == 0 ? DispersionMode::Hero : DispersionMode::Split;
   if (const auto* v = r.find("tessellation")) rs.raster.tessellation = tessellationOptions(*v, r.path("tessellation"));
+  if (const auto* v = r.find("radiosity")) rs.radiosity = radiositySettings(*v, r.path("radiosity"));
   if (const auto* v = r.find("interpolation"))
     rs.raster.interpolation = readChoice(*v, r.path("interpolation"), {"screen", "perspective"}) == 0 ? RasterInterpolation::Screen
                                                                                                       : RasterInterpolation::Perspective;

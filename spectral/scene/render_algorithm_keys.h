@@ -9,7 +9,7 @@ namespace spectral {
 
 // The keys parseAlgorithmRenderKeys reads, for the render block's list of allowed keys.
 inline const std::vector<std::string>& algorithmRenderKeys() {
-  static const std::vector<std::string> k{"algorithm", "threshold", "filter", "dispersion", "tessellation", "interpolation"};
+  static const std::vector<std::string> k{"algorithm", "threshold", "filter", "dispersion", "tessellation", "interpolation", "radiosity"};
   return k;
 }
 

@@ -19,6 +19,7 @@
 #include "comparison_settings.h"
 #include "global_settings.h"
 #include "material_optics.h"
+#include "radiosity_settings.h"
 #include "raster_settings.h"
 #include "surface_texture.h"
 
@@ -101,6 +102,7 @@ struct RenderSettings {
   PixelFilterSpec filter;                               // reconstruction filter (box 0.5 default)
   DispersionMode dispersion = DispersionMode::Split;    // "split" | "hero" at dispersive refractions
   RasterSettings raster;  // the scan-line path: tessellation, interpolation (raster_settings.h)
+  RadiositySettings radiosity;  // "radiosity": elements, threshold, solver (radiosity_settings.h)
 };
 
 // Fog / depth cueing (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N, k = k_max up to
