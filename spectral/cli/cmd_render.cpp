@@ -1,7 +1,7 @@
 // spectral render SCENE -o OUT.exr [--png OUT.png] [--spectral-exr OUT.exr] [--wavelengths N]
 //                [--spp N] [--seed S] [--threads N] [--quiet] [--ocio CONFIG] [--color-space CS]
 //                [--display D] [--view V] [--sampling visible|uniform|even] [--pixel jitter|center|grid]
-//                [--spectral-bins B]
+//                [--spectral-bins B] [--solution SOLUTION.json]
 // Values given on the command line override the scene file's "render" block.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -27,6 +27,7 @@
 #include "spectral/io/exr_output.h"
 #include "spectral/io/film.h"
 #include "spectral/io/spectral_exr.h"
+#include "spectral/radiosity/radiosity_frame.h"
 #include "spectral/raster/render_frame.h"
 #include "spectral/render/renderer.h"
 #include "spectral/scene/scene_loader.h"
@@ -43,6 +44,7 @@ struct RenderArgs {
   int spectralBins = 47;  // 10 nm bins over 360–830 nm
   bool quiet = false;
   std::string ocio, colorSpace, display, view;
+  std::string solution;  // "radiosity": draw this solution file instead of solving
 };
 
 std::string lowerExtension(const std::string& path) {
@@ -140,7 +142,18 @@ int runRender(const RenderArgs& a) {
                              scene.render.adaptation);
   const ColorPipeline pipeline(co);
 
-  const RenderedFrame frame = renderFrame(scene, opt);  // ray tracer or rasteriser, by render.algorithm
+  // ray tracer or rasteriser by render.algorithm; "radiosity" solves (or reads --solution) and
+  // draws through the rasteriser (spectral/radiosity/radiosity_frame.h)
+  std::optional<radiosity::DisplaySolution> loaded;
+  if (!a.solution.empty()) {
+    if (scene.render.algorithm != GlobalAlgorithm::Radiosity)
+      throw std::invalid_argument(fmt::format("--solution '{}': the scene's render.algorithm is \"{}\", not \"radiosity\"", a.solution,
+                                              globalAlgorithmName(scene.render.algorithm)));
+    loaded = radiosity::readSolution(a.solution);
+  }
+  std::optional<radiosity::RadiosityFrame> rad;
+  if (scene.render.algorithm == GlobalAlgorithm::Radiosity) rad = radiosity::renderRadiosityFrame(scene, opt, loaded ? &*loaded : nullptr);
+  const RenderedFrame frame = rad ? std::move(rad->frame) : renderFrame(scene, opt);
   const Film& film = frame.film;
 
   ImageBuffer xyz = film.xyzImage();
@@ -165,6 +178,10 @@ int runRender(const RenderArgs& a) {
                    film.width(), film.height(), opt.spp, opt.wavelengths, st.threads, st.seconds,
                    static_cast<unsigned long long>(st.raster->triangles),
                    static_cast<unsigned long long>(st.rays.shadingPoints), renderPathName(scene).c_str());
+    if (rad)
+      std::fprintf(stderr, "radiosity: %d elements, %d iterations, residual %.3g, solve %.2f s (%s)\n", rad->solution.elements,
+                   rad->solution.iterations, rad->solution.residual, rad->solution.seconds,
+                   rad->solved ? "solved now" : "read from the solution file");
     if (st.raster && scene.render.algorithm == GlobalAlgorithm::FastPhong)
       std::fprintf(stderr, "fast Phong: screen triangles × passes shaded Gouraud %llu, fast %llu, exact %llu; largest stated bound %.3g\n",
                    static_cast<unsigned long long>(st.raster->fastPhongGouraud),
@@ -204,6 +221,7 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"visible", "uniform", "even"}));
   cmd->add_option("--pixel", args->pixel, "pixel sampling: jitter (stratified), center, or grid (the strata centres)")
       ->check(CLI::IsMember({"jitter", "center", "grid"}));
+  cmd->add_option("--solution", args->solution, "render.algorithm \"radiosity\": draw this solution file (spectral radiosity) instead of solving");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar or summary");
   cmd->add_option("--ocio", args->ocio, "OpenColorIO config (default: $OCIO, else the shipped config)");
   cmd->add_option("--color-space", args->colorSpace, "working colour space of the EXR (default: the scene's)");

@@ -15,5 +15,6 @@ void registerCommands(CLI::App& app) {
   addIorCommand(app);
   addRenderCommand(app);
   addInfoCommand(app);
+  addRadiosityCommand(app);
 }
 }  // namespace spectral::cli

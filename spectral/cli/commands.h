@@ -14,4 +14,5 @@ void addColorCommand(CLI::App& app);
 void addIorCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addRadiosityCommand(CLI::App& app);
 }  // namespace spectral::cli

@@ -87,6 +87,9 @@ void progressive(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
                  std::vector<BinSpectrum>& unshot, double emittedPower, Clock::time_point start) {
   const size_t sides = mesh.elements.size() * 2;
   std::vector<float> col;
+  // Columns already computed, kept while they fit the budget (a side shoots many times).
+  std::vector<std::vector<float>> cache(sides);
+  size_t cachedBytes = 0;
   std::vector<double> absorbed(kBins, 0.0), escaped(kBins, 0.0);
   std::vector<double> sidePower(sides, 0.0);
   double unshotPower = 0.0;
@@ -107,10 +110,18 @@ void progressive(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
     if (!(sidePower[shooter] > 0.0)) break;
     const size_t i = shooter / 2;
     const int s = static_cast<int>(shooter % 2);
-    const auto ft = Clock::now();
-    formFactorColumn(mesh, i, s, vis, opt.formFactors, col);
-    st.formFactorSeconds += since(ft);
-    st.formFactors += sides;
+    if (!cache[shooter].empty()) {
+      col = cache[shooter];
+    } else {
+      const auto ft = Clock::now();
+      formFactorColumn(mesh, i, s, vis, opt.formFactors, col);
+      st.formFactorSeconds += since(ft);
+      st.formFactors += sides;
+      if (cachedBytes + sides * sizeof(float) <= opt.cacheBytes) {
+        cache[shooter] = col;
+        cachedBytes += sides * sizeof(float);
+      }
+    }
     const BinSpectrum dB = unshot[shooter];
     unshot[shooter] = BinSpectrum{};
     unshotPower -= sidePower[shooter];

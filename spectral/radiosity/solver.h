@@ -34,7 +34,7 @@ struct SolveStats {
   double residual = 0.0;        // unshot (or last change of) power over emitted power, ∫ over λ
   std::vector<double> history;  // the residual before each iteration, and after the last
   double seconds = 0.0, formFactorSeconds = 0.0;
-  std::uint64_t formFactors = 0;  // element-side pairs evaluated
+  std::uint64_t formFactors = 0;  // element-side pairs evaluated (progressive: columns computed × sides)
   double secondsTo1Percent = -1.0, secondsTo01Percent = -1.0;  // progressive: first time below 1 %, 0.1 %
 };
 
@@ -56,6 +56,9 @@ struct SolveOptions {
   bool ambient = true;
   FormFactorOptions formFactors;
   int threads = 0;  // 0: all
+  // Progressive: form-factor columns of sides that shot are kept up to this many bytes, so that
+  // a side shooting again costs no new form factors.
+  size_t cacheBytes = size_t(512) << 20;
 };
 
 // The direct-light first bounce (exitance ρ·E_d per side) of the scene's point-like lights.

@@ -74,8 +74,11 @@ void checkRasterMaterials(const Scene& scene) {
   }
 }
 
-RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options) : scene_(scene), opt_(options) {
-  if (!isRasterAlgorithm(scene.render.algorithm))
+RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options) : RasterRenderer(scene, options, nullptr) {}
+
+RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options, std::shared_ptr<const VertexRadiance> given)
+    : scene_(scene), opt_(options), given_(std::move(given)) {
+  if (!given_ && !isRasterAlgorithm(scene.render.algorithm))
     throw std::invalid_argument(fmt::format("raster: render.algorithm \"{}\" is not one of the raster path's (flat, gouraud, phong, fast-phong)",
                                             globalAlgorithmName(scene.render.algorithm)));
   if (!isSupportedWavelengthCount(opt_.wavelengths))
@@ -91,13 +94,13 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RenderOptions& options)
     throw std::invalid_argument(fmt::format(
         "{}: /render/filter: the raster path (render.algorithm \"{}\") reconstructs with the box filter of radius 0.5 only",
         scene.path.empty() ? "scene" : scene.path, globalAlgorithmName(scene.render.algorithm)));
-  checkRasterMaterials(scene);
+  if (!given_) checkRasterMaterials(scene);
 
   frame_ = std::make_unique<Frame>();
   Frame& f = *frame_;
   f.camera = std::make_unique<PinholeCamera>(scene.camera);
   f.view = std::make_unique<ViewTransform>(*f.camera);
-  mesh_ = tessellate(scene, scene.render.raster.tessellation);
+  mesh_ = given_ ? given_->mesh : tessellate(scene, scene.render.raster.tessellation);
   const ViewTransform& view = *f.view;
   const float zNear = kNearFraction * (scene.camera.lookAt - scene.camera.position).length();
 
@@ -172,8 +175,9 @@ class PassRenderer {
   static constexpr int V = K - 1;  // the values without 1/w
 
   PassRenderer(const Scene& scene, const RasterMesh& mesh, const std::vector<ScreenTriangle>& screen,
-               const std::vector<float>& side, const RasterShader<N>& shader, const RenderOptions& opt, bool perspective)
-      : scene_(scene), mesh_(mesh), screen_(screen), side_(side), shader_(shader), opt_(opt), perspective_(perspective) {}
+               const std::vector<float>& side, const RasterShader<N>& shader, const RenderOptions& opt, bool perspective,
+               const VertexRadiance* given)
+      : scene_(scene), mesh_(mesh), screen_(screen), side_(side), shader_(shader), opt_(opt), perspective_(perspective), given_(given) {}
 
   // The values at the tessellation's triangle corners for pass s (and flat's face colours).
   void prepare(int s, const SampledWavelengths<N>& w, RayCounters& counters) {
@@ -371,6 +375,11 @@ class PassRenderer {
         o[N + 3] = n.x, o[N + 4] = n.y, o[N + 5] = n.z;
         o[N + 6] = mesh_.uvs[v].x, o[N + 7] = mesh_.uvs[v].y;
       } else if constexpr (M == Mode::Gouraud) {
+        if (given_) {  // a view-independent solution's own vertex radiance
+          for (int k = 0; k < N; ++k) o[k] = given_->radiance(static_cast<int>(v), sd > 0.0f, w_.lambda[static_cast<size_t>(k)]);
+          o[N] = P.x, o[N + 1] = P.y, o[N + 2] = P.z;
+          continue;
+        }
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s_));
         sampler.setDimension(kSamplerDimIntegrator);
         const SampledSpectrum<N> L = shader_.shade(material(t), P, sd * mesh_.normals[v], mesh_.uvs[v], w_, sampler, counters);
@@ -438,14 +447,17 @@ class PassRenderer {
   std::unique_ptr<LightSet> fastLights_;
   FastPhongOptions fastOptions_;
   RasterCounters fastCounts_;
+  const VertexRadiance* given_ = nullptr;  // the radiosity display's vertex radiance, or none
 };
 
 template <Mode M, int N>
 void renderPasses(const Scene& scene, const RasterMesh& mesh, const std::vector<ScreenTriangle>& screen,
                   const std::vector<float>& side, const std::vector<std::vector<int>>& bands, int bandRows,
-                  const ViewTransform& view, const RenderOptions& opt, Film& film, RasterStats& stats) {
+                  const ViewTransform& view, const RenderOptions& opt, Film& film, RasterStats& stats,
+                  const VertexRadiance* given = nullptr) {
   const RasterShader<N> shader(scene, view.eye());
-  PassRenderer<M, N> pass(scene, mesh, screen, side, shader, opt, scene.render.raster.interpolation == RasterInterpolation::Perspective);
+  PassRenderer<M, N> pass(scene, mesh, screen, side, shader, opt, scene.render.raster.interpolation == RasterInterpolation::Perspective,
+                          given);
   std::mutex m;
   for (int s = 0; s < opt.spp; ++s) {
     float fx, fy;
@@ -483,6 +495,10 @@ Film RasterRenderer::render() {
   arena.execute([&] {
     withWavelengthCount(opt_.wavelengths, [&](auto n) {
       constexpr int N = decltype(n)::value;
+      if (given_) {
+        renderPasses<Mode::Gouraud, N>(scene_, mesh_, f.screen, f.side, f.bands, f.bandRows, *f.view, opt_, film, stats_, given_.get());
+        return;
+      }
       switch (scene_.render.algorithm) {
         case GlobalAlgorithm::Flat:
           renderPasses<Mode::Flat, N>(scene_, mesh_, f.screen, f.side, f.bands, f.bandRows, *f.view, opt_, film, stats_);

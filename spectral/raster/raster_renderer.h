@@ -28,6 +28,7 @@
 // the material), reconstruction filters other than the box of radius ½ (an error).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "spectral/io/film.h"
@@ -75,8 +76,21 @@ struct RasterStats {
   int threads = 0;
 };
 
+// A hook for view-independent solutions (the radiosity display, spectral/radiosity/radiosity_frame.h):
+// the raster path draws `mesh` instead of the scene's tessellation, with Gouraud interpolation of
+// the radiance these vertices already have (no local model, no light is evaluated).
+struct VertexRadiance {
+  RasterMesh mesh;  // triangleShape may be −1 (no scene shape)
+  // Spectral radiance at `lambda` nm leaving vertex `vertex` on the front (the face normal's
+  // side) or the back. Called from several threads.
+  std::function<float(int vertex, bool front, float lambda)> radiance;
+};
+
 class RasterRenderer {
  public:
+  // Draws given->mesh with its vertex radiances (Gouraud), whatever render.algorithm says; the
+  // scene gives the camera, the fog and nothing else.
+  RasterRenderer(const Scene& scene, const RenderOptions& options, std::shared_ptr<const VertexRadiance> given);
   // Validates the options and the scene (an algorithm of the raster path, no transparency, the
   // box filter) and tessellates the scene; throws std::invalid_argument with a full message.
   // The scene must outlive the renderer.
@@ -99,6 +113,7 @@ class RasterRenderer {
   RasterMesh mesh_;
   std::unique_ptr<Frame> frame_;
   RasterStats stats_;
+  std::shared_ptr<const VertexRadiance> given_;
 };
 
 // Throws std::invalid_argument naming the first material of a drawn shape that the raster path

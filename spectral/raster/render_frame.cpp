@@ -3,11 +3,17 @@
 #include <fmt/format.h>
 
 #include <initializer_list>
+#include <stdexcept>
 #include <string_view>
 
 namespace spectral {
 
 RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
+  if (scene.render.algorithm == GlobalAlgorithm::Radiosity)
+    throw std::invalid_argument(fmt::format(
+        "{}: render.algorithm \"radiosity\" is solved and drawn by spectral/radiosity/radiosity_frame.h (`spectral render` and "
+        "`spectral radiosity` use it), not by this front",
+        scene.path.empty() ? "scene" : scene.path));
   if (isRasterAlgorithm(scene.render.algorithm)) {
     RasterRenderer r(scene, options);
     Film film = r.render();
@@ -29,6 +35,7 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
 
 std::string renderPathName(const Scene& scene) {
   const GlobalAlgorithm a = scene.render.algorithm;
+  if (a == GlobalAlgorithm::Radiosity) return "radiosity (finite elements, Gouraud display on the scan-line rasteriser)";
   if (!isRasterAlgorithm(a)) return fmt::format("ray tracer ({})", globalAlgorithmName(a));
   return fmt::format("scan-line rasteriser ({}, {} interpolation)", globalAlgorithmName(a),
                      scene.render.raster.interpolation == RasterInterpolation::Screen ? "screen-linear" : "perspective-correct");
@@ -52,6 +59,19 @@ std::vector<std::string> describeRasterPath(const Scene& scene) {
 }
 
 void adaptAnalysisToRenderPath(const Scene& scene, SceneAnalysis& a) {
+  if (scene.render.algorithm == GlobalAlgorithm::Radiosity) {  // FORMAT.md, "Physical units"
+    std::erase_if(a.uses, [](const std::string& l) { return l.starts_with("algorithm:"); });
+    std::erase_if(a.skips, [](const std::string& l) {
+      return l.starts_with("shadow rays") || l.starts_with("secondary rays") || l.starts_with("wavelengths:");
+    });
+    a.uses.push_back("algorithm: radiosity (physical units: k_d is the diffuse reflectance ρ ≤ 1, emission is radiance, "
+                     "an area light of exitance M emits M/π; Lambertian transport L = ρ·E/π)");
+    a.uses.push_back("radiosity: 32 wavelength bins over 360–830 nm; point, spot, directional and goniometric lights give their "
+                     "first bounce (direct irradiance with shadow rays)");
+    a.skips.push_back("radiosity: only the diffuse part of each material (k_s, transmission and the local model ignored)");
+    a.skips.push_back("radiosity: ambient lights ignored (not a physical source)");
+    return;
+  }
   if (!isRasterAlgorithm(scene.render.algorithm)) return;
   const auto drop = [](std::vector<std::string>& lines, std::initializer_list<std::string_view> prefixes) {
     std::erase_if(lines, [&](const std::string& l) {

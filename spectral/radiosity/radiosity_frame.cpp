@@ -1,0 +1,50 @@
+#include "radiosity_frame.h"
+
+#include <memory>
+
+namespace spectral::radiosity {
+
+std::shared_ptr<const VertexRadiance> vertexRadiance(const DisplaySolution& s) {
+  auto v = std::make_shared<VertexRadiance>();
+  RasterMesh& m = v->mesh;
+  m.positions = s.vertices;
+  m.normals.assign(s.vertices.size(), Imath::V3f(0, 1, 0));
+  m.uvs.assign(s.vertices.size(), Imath::V2f(0, 0));
+  m.triangles = s.triangles;
+  for (const auto& t : s.triangles) {
+    const Imath::V3f& a = s.vertices[static_cast<size_t>(t[0])];
+    const Imath::V3f n = (s.vertices[static_cast<size_t>(t[1])] - a).cross(s.vertices[static_cast<size_t>(t[2])] - a);
+    const float len = n.length();
+    m.faceNormals.push_back(len > 0.0f ? n / len : Imath::V3f(0, 1, 0));
+    m.triangleShape.push_back(-1);
+  }
+  auto front = std::make_shared<std::vector<BinSpectrum>>(s.front);
+  auto back = std::make_shared<std::vector<BinSpectrum>>(s.back);
+  v->radiance = [front, back](int vertex, bool isFront, float lambda) {
+    const auto& table = isFront ? *front : *back;
+    return table[static_cast<size_t>(vertex)][static_cast<size_t>(binOf(lambda))];
+  };
+  return v;
+}
+
+RadiosityFrame renderRadiosityFrame(const Scene& scene, const RenderOptions& options, const DisplaySolution* loaded) {
+  DisplaySolution solution;
+  bool solved = false;
+  if (loaded) {
+    solution = *loaded;
+  } else {
+    const SolvedScene s = solveScene(scene, options.threads);
+    solution = displaySolution(scene, s.mesh, s.solution);
+    solved = true;
+  }
+  RasterRenderer r(scene, options, vertexRadiance(solution));
+  Film film = r.render();
+  FrameStats st;
+  st.seconds = r.stats().seconds;
+  st.threads = r.stats().threads;
+  st.rays = r.stats().rays;
+  st.raster = r.stats().raster;
+  return RadiosityFrame{RenderedFrame{std::move(film), st}, std::move(solution), solved};
+}
+
+}  // namespace spectral::radiosity
