@@ -9,6 +9,7 @@
 
 #include "block_mean.h"
 #include "film_image.h"
+#include "spectral/radiosity/radiosity_frame.h"
 #include "gl_translate.h"
 #include "pov_translate.h"
 #include "process.h"
@@ -206,7 +207,10 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
                                          scenePath.string(), ro.spp, opt.jitter || cb.jitter.value_or(false) ? ", jitter on" : ""));
   ro.threads = opt.threads;
   ro.progress = !opt.quiet;
-  const RenderedFrame frame = renderFrame(scene, ro);  // ray tracer or rasteriser, by render.algorithm
+  // ray tracer or rasteriser by render.algorithm; "radiosity" solved and drawn by spectral/radiosity
+  const RenderedFrame frame = scene.render.algorithm == spectral::GlobalAlgorithm::Radiosity
+                                  ? spectral::radiosity::renderRadiosityFrame(scene, ro).frame
+                                  : renderFrame(scene, ro);
   RgbImage ours = workingSpaceImage(frame.film, scene.render.colorSpace);
   ours.source = (work / "ours.exr").string();
   writeRgbImage(ours.source, ours);

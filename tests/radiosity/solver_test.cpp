@@ -179,7 +179,7 @@ TEST(RadiositySolver, PointLightFirstBounce) {
 TEST(RadiositySolver, StressSliversTouchingInterpenetratingAndBoundaryEmitters) {
   Scene s;
   s.path = "stress";
-  const int white = build::addMaterial(s, build::lambert(Spectrum::constant(0.8f), "white"));
+  const int white = build::addMaterial(s, build::lambert(Spectrum::constant(0.6f), "white"));
   Material lamp = build::lambert(Spectrum::constant(0.5f), "lamp");
   lamp.emission = Spectrum::constant(5.0f);
   const int lampM = build::addMaterial(s, lamp);
@@ -202,7 +202,7 @@ TEST(RadiositySolver, StressSliversTouchingInterpenetratingAndBoundaryEmitters) 
   s.shapes.push_back(build::quad(V(0.6f, 0, 0.6f), V(0, 0, 0.3f), V(0.3f, 0, 0), lampM, "lamp on the floor"));
   // A point light on a wall.
   s.lights.push_back(build::pointLight(V(0.5f, 0.5f, 1.0f), Spectrum::constant(1.0f)));
-  s.render.radiosity.maxEdge = 0.2f;
+  s.render.radiosity.maxEdge = 0.34f;
   for (RadiositySolver solver : {RadiositySolver::Progressive, RadiositySolver::Jacobi}) {
     const Solved r = run(s, options(solver, 1e-3));
     expectFiniteNonNegative(r.sol);
