@@ -106,8 +106,28 @@ void checkPhysicalMaterials(const Scene& scene) {
   }
 }
 
+namespace {
+ElementMesh buildWith(const Scene& scene, const RadiositySettings& settings, float forcedEdge);
+}  // namespace
+
 ElementMesh buildElements(const Scene& scene, const RadiositySettings& settings) {
   checkPhysicalMaterials(scene);
+  ElementMesh m = buildWith(scene, settings, 0.0f);
+  // A target count: the first h counts the triangles of a subdivided mesh only roughly (their
+  // longest edge is a diagonal); h is corrected by √(count / target) up to three times, until
+  // the count is within 0.75–1.33 × the target (unless max_edge bounds h).
+  for (int pass = 0; pass < 3 && settings.elements > 0; ++pass) {
+    const double ratio = static_cast<double>(m.elements.size()) / settings.elements;
+    if (ratio > 0.75 && ratio < 1.33) break;
+    const float h = m.maxEdge * static_cast<float>(std::sqrt(ratio));
+    if (settings.maxEdge > 0.0f && h > settings.maxEdge) break;
+    m = buildWith(scene, settings, h);
+  }
+  return m;
+}
+
+namespace {
+ElementMesh buildWith(const Scene& scene, const RadiositySettings& settings, float forcedEdge) {
   const std::vector<int> standIn = areaLightStandIns(scene);
   std::vector<int> lightOfShape(scene.shapes.size(), -1);
   for (size_t l = 0; l < standIn.size(); ++l)
@@ -148,6 +168,7 @@ ElementMesh buildElements(const Scene& scene, const RadiositySettings& settings)
     h = h > 0.0f ? std::min(h, fromCount) : fromCount;
   }
   if (!(h > 0.0f)) h = longest / 8.0f;
+  if (forcedEdge > 0.0f) h = forcedEdge;
 
   Builder b;
   b.m.maxEdge = h;
@@ -278,5 +299,6 @@ ElementMesh buildElements(const Scene& scene, const RadiositySettings& settings)
     throw std::invalid_argument(fmt::format("{}: radiosity: the scene has no surface to solve on", scene.path.empty() ? "scene" : scene.path));
   return std::move(b.m);
 }
+}  // namespace
 
 }  // namespace spectral::radiosity

@@ -8,7 +8,8 @@
 //             (a 48-gon fan) as emitting elements of no reflectance that block nothing (an area
 //             light has no geometry on the ray-traced path either).
 // h, the largest element edge: render.radiosity.max_edge, or √(2·total area / elements) when
-// `elements` is given (whichever is smaller), or 1/8 of the longest patch edge when neither is.
+// `elements` is given (whichever is smaller; then corrected until the count is within 0.75–1.33 ×
+// the target), or 1/8 of the longest patch edge when neither is.
 // Vertices are shared where the tessellation shares them (and along the subdivision's edges), so
 // a vertex's radiosity is the area-weighted mean of its elements' (Gouraud display).
 // Sides: 0 is the front (the triangle's winding normal), 1 the back; box and sphere elements
