@@ -47,6 +47,7 @@
 // radius ½ (an error).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "spectral/io/film.h"
@@ -97,9 +98,23 @@ struct RasterStats {
   int threads = 0;
 };
 
+// A hook for view-independent solutions (the radiosity display, spectral/radiosity/radiosity_frame.h):
+// the raster path draws `mesh` instead of the scene's tessellation, with Gouraud interpolation of
+// the radiance these vertices already have (no local model, no light is evaluated).
+struct VertexRadiance {
+  RasterMesh mesh;  // triangleShape may be −1 (no scene shape)
+  // Spectral radiance at `lambda` nm leaving vertex `vertex` on the front (the face normal's
+  // side) or the back. Called from several threads.
+  std::function<float(int vertex, bool front, float lambda)> radiance;
+};
+
 class RasterRenderer {
  public:
-  // Validates the options and the scene (an algorithm of the raster path, the box filter) and tessellates the scene; throws std::invalid_argument with a full message.
+  // Draws given->mesh with its vertex radiances (Gouraud), whatever render.algorithm says; the
+  // scene gives the camera, the fog and nothing else.
+  RasterRenderer(const Scene& scene, const RenderOptions& options, std::shared_ptr<const VertexRadiance> given);
+  // Validates the options and the scene (an algorithm of the raster path, the box filter) and
+  // tessellates the scene; throws std::invalid_argument with a full message.
   // The scene must outlive the renderer.
   RasterRenderer(const Scene& scene, const RenderOptions& options);
   ~RasterRenderer();
@@ -120,6 +135,7 @@ class RasterRenderer {
   RasterMesh mesh_;
   std::unique_ptr<Frame> frame_;
   RasterStats stats_;
+  std::shared_ptr<const VertexRadiance> given_;
 };
 
 }  // namespace spectral

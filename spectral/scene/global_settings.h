@@ -10,7 +10,7 @@ namespace spectral {
 // The algorithm that renders the scene: the ray-traced path (spectral/models/README.md, "Local
 // models" and "Global models": local, Whitted, Hall) or the scan-line path (spectral/raster:
 // flat, Gouraud, Phong and fast Phong shading). The order is the scene file's list (render_algorithm_keys.cpp).
-enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong, Path };
+enum class GlobalAlgorithm { Local, Whitted, Hall, Flat, Gouraud, Phong, FastPhong, Path, Radiosity };
 
 inline const char* globalAlgorithmName(GlobalAlgorithm a) {
   switch (a) {
@@ -22,6 +22,7 @@ inline const char* globalAlgorithmName(GlobalAlgorithm a) {
     case GlobalAlgorithm::Phong: return "phong";
     case GlobalAlgorithm::FastPhong: return "fast-phong";
     case GlobalAlgorithm::Path: return "path";
+    case GlobalAlgorithm::Radiosity: return "radiosity";
   }
   return "?";
 }

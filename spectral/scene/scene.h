@@ -20,6 +20,7 @@
 #include "global_settings.h"
 #include "material_optics.h"
 #include "path_settings.h"
+#include "radiosity_settings.h"
 #include "raster_settings.h"
 #include "surface_texture.h"
 
@@ -103,6 +104,7 @@ struct RenderSettings {
   DispersionMode dispersion = DispersionMode::Split;    // "split" | "hero" at dispersive refractions
   RasterSettings raster;  // the scan-line path: tessellation, interpolation (raster_settings.h)
   PathSettings path;      // "path": preset, Russian roulette (path_settings.h)
+  RadiositySettings radiosity;  // "radiosity": elements, threshold, solver (radiosity_settings.h)
 };
 
 // Fog / depth cueing (spectral/models/README.md, "Fog"): I = k·I_o + (1 − k)·I_N, k = k_max up to

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The MPI runs (spectral/mpi), run by ctest when the build has MPI:
 #  1. K = 1, 2, 3 ranks give an EXR bitwise identical to the plain single-process render, for a
-#     local scene, a Whitted scene and an area-light scene (the same seed);
+#     local scene, a Whitted scene, an area-light scene and the path-traced Cornell box (with its
+#     standard-error EXR) (the same seed);
 #  2. a rank killed mid-render ends the job with a non-zero exit, an error naming the rank, and no
 #     output file (rank 0 writes only after every rank's tiles arrived);
 #  3. `compare suite` under K = 2 writes the same verdicts and metrics as K = 1 (timings aside);
@@ -14,12 +15,13 @@ rm -rf "$work" && mkdir -p "$work"
 mpirun=(mpirun --oversubscribe)
 [[ $(id -u) == 0 ]] && mpirun+=(--allow-run-as-root)
 fail=0
-for scene in phong whitted area_light; do
+for scene in phong whitted area_light cornell_path; do
   "$spectral" render "$src/refscenes/$scene.json" -o "$work/$scene.plain.exr" --spp 3 --threads 1 --quiet || { echo "FAIL: plain render of $scene"; fail=1; continue; }
   for k in 1 2 3; do
     if ! "${mpirun[@]}" -np "$k" "$spectral" render "$src/refscenes/$scene.json" -o "$work/$scene.k$k.exr" --spp 3 --threads 1 --quiet 2>"$work/$scene.k$k.log"; then
       echo "FAIL: $scene under mpirun -np $k:"; cat "$work/$scene.k$k.log"; fail=1
-    elif cmp -s "$work/$scene.plain.exr" "$work/$scene.k$k.exr"; then
+    elif cmp -s "$work/$scene.plain.exr" "$work/$scene.k$k.exr" &&
+         { [[ ! -e $work/$scene.plain.stderr.exr ]] || cmp -s "$work/$scene.plain.stderr.exr" "$work/$scene.k$k.stderr.exr"; }; then
       echo "ok: $scene, K = $k: bitwise identical to the single-process render"
     else
       echo "FAIL: $scene, K = $k differs from the single-process render"; fail=1
