@@ -43,7 +43,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
   if (group.rank != 0) return frame;
   // Where each tile's window lies in the gathered values: rank r's tiles follow each other in
   // ascending order, their sizes known from the plan.
-  FilmOptions wo = renderer.makeFilm().options();
+  FilmOptions wo = renderer.filmOptions();
   std::vector<size_t> at(static_cast<size_t>(plan.count()));
   size_t offset = 0;
   for (int r = 0; r < group.size; ++r) {

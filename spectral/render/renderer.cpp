@@ -147,15 +147,17 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
 
 Renderer::~Renderer() = default;
 
-Film Renderer::makeFilm() const {
+FilmOptions Renderer::filmOptions() const {
   FilmOptions fo;
   fo.width = camera_->width();
   fo.height = camera_->height();
   fo.observer = opt_.observer;
   fo.spectralBins = opt_.spectralBins;
   fo.moments = opt_.pixelErrors;  // the per-pixel standard error (path_pixel_error.h)
-  return Film(fo);
+  return fo;
 }
+
+Film Renderer::makeFilm() const { return Film(filmOptions()); }
 
 namespace {
 
@@ -268,7 +270,7 @@ RayCounters Renderer::renderTileN(const IntegratorChoice<N>& integ, const TilePl
 
 void Renderer::renderTiles(const std::vector<int>& tiles, const std::function<void(int, const Film&)>& done) {
   const TilePlan plan = tilePlan();
-  FilmOptions fo = makeFilm().options();
+  const FilmOptions fo = filmOptions();
   ProgressBar progress(opt_.progress && isatty(STDERR_FILENO), static_cast<int>(tiles.size()));
   std::mutex countMutex;
   RayCounters total;

@@ -90,6 +90,8 @@ class Renderer {
   RayCounters renderRegion(Film& film, int x0, int y0, int x1, int y1) const;
   // A film of the camera's resolution with the options' observer and bins.
   Film makeFilm() const;
+  // Its options (size, observer, bins, moments), without allocating a film.
+  FilmOptions filmOptions() const;
 
   const RenderOptions& options() const { return opt_; }
   const RenderStats& stats() const { return stats_; }
