@@ -46,14 +46,19 @@ int runOne(const RunArgs& a) {
   SceneCompareOptions opt = a.opt;
   opt.outDir = a.out;
   const SceneCompareResult r = compareScene(a.scene, opt);
-  writeIndex(opt.outDir, fs::path(a.scene).stem().string(), {r.report.row});
+  std::vector<IndexRow> rows{r.report.row};
+  if (r.pathReport) rows.push_back(r.pathReport->row);
+  writeIndex(opt.outDir, fs::path(a.scene).stem().string(), rows);
   if (!opt.quiet) {
     std::printf("fidelity of the %s reference (%s):\n%s\n", r.referenceName.c_str(),
                 r.povFile.empty() ? "our own renderer" : r.povFile.c_str(), r.fidelity.format(r.referenceName).c_str());
     printRow(r.report.row, r.secondsOurs, r.referenceName, r.secondsPov);
+    if (r.pathReport) printRow(r.pathReport->row, r.secondsOurs, "path tracer", r.secondsPathReference);
     std::printf("report: %s\n", (fs::path(opt.outDir) / "index.html").string().c_str());
   }
-  return r.report.row.status == RowStatus::Fail ? 3 : 0;
+  bool fail = false;
+  for (const auto& row : rows) fail |= row.status == RowStatus::Fail;
+  return fail ? 3 : 0;
 }
 
 // What a scene costs to compare, roughly: pixels × samples (the order a distributed suite deals
@@ -92,7 +97,7 @@ int runSuite(const RunArgs& a) {
     for (const auto& s : scenes) cost.push_back(sceneCost(s, a.opt));
     std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return cost[static_cast<size_t>(x)] > cost[static_cast<size_t>(y)]; });
   }
-  std::vector<std::optional<IndexRow>> rows(static_cast<size_t>(n));
+  std::vector<std::optional<std::vector<IndexRow>>> rows(static_cast<size_t>(n));
   int finished = 0;
   bool anyFail = false;
   runWorkQueue(
@@ -102,26 +107,30 @@ int runSuite(const RunArgs& a) {
         SceneCompareOptions opt = a.opt;
         opt.outDir = a.out;
         opt.quiet = true;
-        IndexRow row;
+        std::vector<IndexRow> sceneRows;  // the scene's row, and a radiosity scene's path-traced one
         try {
           const SceneCompareResult r = compareScene(s, opt);
-          row = r.report.row;
-          if (!a.opt.quiet) printRow(row, r.secondsOurs, r.referenceName, r.secondsPov);
+          sceneRows.push_back(r.report.row);
+          if (!a.opt.quiet) printRow(r.report.row, r.secondsOurs, r.referenceName, r.secondsPov);
+          if (r.pathReport) {
+            sceneRows.push_back(r.pathReport->row);
+            if (!a.opt.quiet) printRow(r.pathReport->row, r.secondsOurs, "path tracer", r.secondsPathReference);
+          }
         } catch (const std::exception& e) {
-          row = errorRow(s.stem().string(), e.what());
+          sceneRows = {errorRow(s.stem().string(), e.what())};
           if (!a.opt.quiet) std::printf("%-28s error     %s\n", s.stem().string().c_str(), e.what());
         }
         std::fflush(stdout);
-        return encodeIndexRow(row);
+        return encodeIndexRows(sceneRows);
       },
       [&](int k, int, const std::string& bytes) {
-        IndexRow row = decodeIndexRow(bytes);
-        anyFail |= row.status == RowStatus::Fail || row.status == RowStatus::Error;
-        rows[static_cast<size_t>(order[static_cast<size_t>(k)])] = std::move(row);
+        std::vector<IndexRow> sceneRows = decodeIndexRows(bytes);
+        for (const auto& row : sceneRows) anyFail |= row.status == RowStatus::Fail || row.status == RowStatus::Error;
+        rows[static_cast<size_t>(order[static_cast<size_t>(k)])] = std::move(sceneRows);
         ++finished;
         std::vector<IndexRow> done;  // in name order, as a single process writes them
         for (const auto& r : rows)
-          if (r) done.push_back(*r);
+          if (r) done.insert(done.end(), r->begin(), r->end());
         writeIndex(a.out, suiteTitle(finished, n), done);  // kept current as the suite runs
       });
   if (group.rank != 0) return 0;  // rank 0 has the verdicts
@@ -163,6 +172,9 @@ void addOptions(CLI::App* cmd, RunArgs* a) {
          "the reference renderer, overriding the scene's compare.reference: povray, opengl (glref: OSMesa fixed function) "
          "or raytracer (ours, algorithm local)")
       ->check(CLI::IsMember({"povray", "opengl", "raytracer"}));
+  cmd->add_option("--path-spp", a->opt.pathSpp,
+                  "samples per pixel of a radiosity scene's path-traced reference (0: its compare.path_reference.spp, default 256)")
+      ->check(CLI::Range(0, kMaxSpp));
   cmd->add_flag("--jitter", a->opt.jitter, "jittered sub-pixel samples in both renderers (default: the same fixed grid)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
   cmd->footer("Exit status: 0 every agreement reached, 1 error, 2 usage, 3 a scene missed its agreement or failed.");

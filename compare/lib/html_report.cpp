@@ -441,6 +441,7 @@ IndexRow indexRow(const ReportPage& page, const ImageComparison& c, const Agreem
   r.relMse = c.relMse;
   r.secondsTest = page.test.seconds;
   r.secondsReference = page.reference.seconds;
+  r.reference = page.referenceName;
   return r;
 }
 
@@ -486,6 +487,7 @@ std::string indexPageHtml(const std::string& title, const std::vector<IndexRow>&
     cell(r.psnr, std::isnan(r.psnr) ? "—" : num(r.psnr, 4) + " dB");
     cell(r.ssim, ssimText(r.ssim, 4));
     cell(r.relMse, num(r.relMse));
+    cells.push_back({{"v", r.reference}, {"text", r.reference.empty() ? "—" : r.reference}});
     cell(r.secondsTest >= 0 ? r.secondsTest : std::nan(""), seconds(r.secondsTest));
     cell(r.secondsReference >= 0 ? r.secondsReference : std::nan(""), seconds(r.secondsReference));
     cells.push_back({{"v", std::to_string(order)}, {"text", std::to_string(order + 1)}});

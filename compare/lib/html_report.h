@@ -27,7 +27,10 @@ struct RenderInfo {
   std::string source;   // image file shown
   std::string command;  // command line or argument vector, as text (optional)
   std::vector<std::pair<std::string, std::string>> settings;  // shown in this order
-  double seconds = -1;   // wall-clock run time; < 0: not measured
+  // Wall-clock time of the render alone, measured alike for both (ours: scene load, acceleration
+  // structure, any radiosity solve and the render, in process; POV-Ray: the parse, bounding,
+  // photon, radiosity and trace times it prints, pov_times.h); < 0: not measured.
+  double seconds = -1;
   std::string messages;  // the renderer's output (POV-Ray's messages), shown verbatim
 };
 
@@ -39,6 +42,7 @@ struct ReportPage {
   RenderInfo reference;     // image B, "POV-Ray"
   FidelityTable fidelity;             // empty: the section says there is no table
   std::string fidelityOf = "POV-Ray";  // whose translation the table rates ("OpenGL", …)
+  std::string referenceName = "POV-Ray";  // the reference's short name, for the index
   std::vector<std::string> notes;     // warnings worth a reader's eye
   std::string indexHref;              // link back to the index page ("" = none)
 };
@@ -72,6 +76,7 @@ struct IndexRow {
   double ssim = std::numeric_limits<double>::quiet_NaN();
   double relMse = std::numeric_limits<double>::quiet_NaN();
   double secondsTest = -1, secondsReference = -1;
+  std::string reference;  // the reference's short name ("POV-Ray", "OpenGL", "path tracer", …)
 };
 
 IndexRow indexRow(const ReportPage& page, const ImageComparison& c, const Agreement& agreement,
@@ -80,7 +85,7 @@ IndexRow errorRow(std::string name, std::string message, std::string href = {});
 
 // The index: one row per scene, sortable by any column.
 std::string indexPageHtml(const std::string& title, const std::vector<IndexRow>& rows,
-                          const std::string& testLabel = "ours", const std::string& referenceLabel = "POV-Ray");
+                          const std::string& testLabel = "ours", const std::string& referenceLabel = "the reference");
 
 // What `compare run` / `compare suite` do per scene: compare, judge, write DIR/<stem>.html (the page)
 // and DIR/<stem>.json (comparisonJson), and return everything plus the scene's index row (href

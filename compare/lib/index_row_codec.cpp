@@ -54,6 +54,7 @@ std::string encodeIndexRow(const IndexRow& r) {
   putString(out, r.href);
   put(out, static_cast<std::int32_t>(r.status));
   putString(out, r.message);
+  putString(out, r.reference);
   for (double v : {r.meanDeltaE, r.p99DeltaE, r.maxDeltaE, r.fractionOver, r.threshold, r.psnr, r.ssim, r.relMse,
                    r.secondsTest, r.secondsReference})
     put(out, v);
@@ -67,11 +68,28 @@ IndexRow decodeIndexRow(const std::string& bytes) {
   r.href = in.string();
   r.status = static_cast<RowStatus>(in.get<std::int32_t>());
   r.message = in.string();
+  r.reference = in.string();
   for (double* v : {&r.meanDeltaE, &r.p99DeltaE, &r.maxDeltaE, &r.fractionOver, &r.threshold, &r.psnr, &r.ssim, &r.relMse,
                     &r.secondsTest, &r.secondsReference})
     *v = in.get<double>();
   if (!in.atEnd()) throw std::runtime_error("index row: bytes left over (not an encoded row)");
   return r;
+}
+
+std::string encodeIndexRows(const std::vector<IndexRow>& rows) {
+  std::string out;
+  put(out, static_cast<std::uint32_t>(rows.size()));
+  for (const auto& r : rows) putString(out, encodeIndexRow(r));
+  return out;
+}
+
+std::vector<IndexRow> decodeIndexRows(const std::string& bytes) {
+  Reader in(bytes);
+  const auto n = in.get<std::uint32_t>();
+  std::vector<IndexRow> rows;
+  for (std::uint32_t i = 0; i < n; ++i) rows.push_back(decodeIndexRow(in.string()));
+  if (!in.atEnd()) throw std::runtime_error("index rows: bytes left over (not encoded rows)");
+  return rows;
 }
 
 }  // namespace spectral::compare

@@ -11,17 +11,19 @@
 #include "film_image.h"
 #include "spectral/radiosity/radiosity_frame.h"
 #include "gl_translate.h"
+#include "pov_times.h"
 #include "pov_translate.h"
 #include "process.h"
 #include "text_files.h"
 #include "spectral/raster/render_frame.h"
+#include "spectral/render/path_pixel_error.h"
 #include "spectral/render/renderer.h"
 #include "spectral/scene/scene_loader.h"
 
 namespace spectral::compare {
 namespace fs = std::filesystem;
 
-Agreement agreementOf(const spectral::ComparisonSettings& c) {
+Agreement agreementOf(const spectral::ComparisonLimits& c) {
   Agreement a;
   a.maxMeanDeltaE = c.maxMeanDeltaE;
   a.maxP99DeltaE = c.maxP99DeltaE;
@@ -82,9 +84,18 @@ ReferenceRender renderPovRay(const Scene& scene, const fs::path& scenePath, cons
   r.image = readRgbImage((work / "pov.exr").string());
   r.info.label = "POV-Ray 3.7";
   r.info.source = (work / "pov.exr").string();
-  r.info.seconds = pr.seconds;
+  // The render alone from POV-Ray's own statistics (as ours is timed in process); the whole
+  // process beside it.
+  const PovTimes times = parsePovTimes(pr.output);
+  r.info.seconds = times.found ? times.renderSeconds() : pr.seconds;
   r.info.command = joined(argv);
   r.info.settings = {{"scene", povFile.string()}};
+  if (times.found)
+    r.info.settings.push_back({"times (POV-Ray's statistics)",
+                               fmt::format("parse {:.3f} s, bounding {:.3f} s, photons {:.3f} s, radiosity {:.3f} s, trace {:.3f} s; "
+                                           "{:.2f} CPU-s",
+                                           times.parse, times.bounding, times.photon, times.radiosity, times.trace, times.cpu)});
+  r.info.settings.push_back({"whole process", fmt::format("{:.3f} s wall (start-up, options, image write included)", pr.seconds)});
   r.info.messages = pr.output;
   r.fidelity = pov.fidelity;
   r.sceneFile = povFile.string();
@@ -127,9 +138,10 @@ ReferenceRender renderOpenGL(const Scene& scene, const fs::path& scenePath, cons
   r.image = readRgbImage(image.string());
   r.info.label = "OpenGL 1.x fixed function (Mesa llvmpipe, OSMesa)";
   r.info.source = image.string();
-  r.info.seconds = pr.seconds;
+  r.info.seconds = pr.seconds;  // glref's whole process: it prints no times of its own
   r.info.command = joined(argv);
   r.info.settings = {{"scene", glFile.string()},
+                     {"render time", "glref's whole process (it prints no times of its own)"},
                      {"triangles", std::to_string(gl.triangles)},
                      {"lights", std::to_string(gl.lights)},
                      {"shade model", go.flat ? "GL_FLAT (face normals, provoking vertex)" : "GL_SMOOTH (perspective-correct)"},
@@ -144,15 +156,17 @@ ReferenceRender renderOpenGL(const Scene& scene, const fs::path& scenePath, cons
 ReferenceRender renderRayTracer(const Scene& scene, const fs::path& work, const RenderOptions& ro) {
   Scene traced = scene;
   traced.render.algorithm = spectral::GlobalAlgorithm::Local;
+  const auto t0 = std::chrono::steady_clock::now();
   Renderer renderer(traced, ro);
   const Film film = renderer.render();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ReferenceRender r;
   r.image = workingSpaceImage(film, scene.render.colorSpace);
   r.image.source = (work / "raytracer.exr").string();
   writeRgbImage(r.image.source, r.image);
   r.info.label = "ours, ray traced (algorithm local, with shadows)";
   r.info.source = r.image.source;
-  r.info.seconds = renderer.stats().seconds;
+  r.info.seconds = seconds;
   r.info.settings = {{"algorithm", "local (the ray tracer)"},
                      {"wavelengths", std::to_string(ro.wavelengths)},
                      {"samples per pixel", std::to_string(ro.spp)},
@@ -170,10 +184,55 @@ ReferenceRender renderRayTracer(const Scene& scene, const fs::path& work, const 
   return r;
 }
 
+// A radiosity scene's second reference: our path tracer on the same scene file (the compare
+// block's path_reference), unbiased for the same light transport, with its standard error.
+ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, const spectral::PathReferenceSettings& ps,
+                                    const RenderOptions& base, int sppOverride) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Scene traced = scene;
+  traced.render.algorithm = spectral::GlobalAlgorithm::Path;
+  traced.render.maxDepth = ps.maxDepth;
+  RenderOptions ro = base;
+  ro.spp = sppOverride > 0 ? sppOverride : ps.spp;
+  ro.wavelengths = ps.wavelengths;
+  ro.pixelSampling = PixelSampling::Jitter;  // unbiased pixel integral (stratified by the sampler)
+  ro.pixelErrors = true;
+  Renderer renderer(traced, ro);
+  const Film film = renderer.render();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const PixelErrorFilm errors(film);
+  ReferenceRender r;
+  r.image = workingSpaceImage(film, scene.render.colorSpace);
+  r.image.source = (work / "path_reference.exr").string();
+  writeRgbImage(r.image.source, r.image);
+  r.info.label = "ours, path traced (the reference)";
+  r.info.source = r.image.source;
+  r.info.seconds = seconds;
+  r.info.settings = {{"algorithm", "path (NEE + MIS, Russian roulette; unbiased)"},
+                     {"wavelengths", std::to_string(ro.wavelengths)},
+                     {"samples per pixel", std::to_string(ro.spp)},
+                     {"max depth", std::to_string(ps.maxDepth)},
+                     {"seed", std::to_string(ro.seed)},
+                     {"threads", std::to_string(renderer.stats().threads)},
+                     {"standard error", fmt::format("{:.2f} % of the luminance, image mean (per pixel, before any block means)",
+                                                    100.0 * errors.meanRelativeError())}};
+  r.fidelity.add("light transport", Fidelity::Exact,
+                 "the same scene file, the same Lambertian reflectances, sources and physical units (FORMAT.md)");
+  r.fidelity.add("spectra", Fidelity::Exact, "the path tracer's wavelengths against radiosity's 32 bins over 360–830 nm");
+  r.fidelity.add("discretisation", Fidelity::Approximate,
+                 "radiosity: piecewise-constant elements, Gouraud display of vertex radiosities; the path tracer: none");
+  r.fidelity.add("noise", Fidelity::Approximate, "Monte-Carlo noise of the reference (its standard error, above)");
+  r.name = "path tracer";
+  r.fidelityOf = "path tracer";
+  return r;
+}
+
 }  // namespace
 
 SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOptions& opt) {
+  const auto loadStart = std::chrono::steady_clock::now();
   const Scene scene = loadScene(scenePath.string());
+  const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
   const spectral::ComparisonSettings cb = scene.comparison.value_or(spectral::ComparisonSettings{});
   const spectral::ComparisonReference reference = opt.reference.value_or(cb.reference);
   // A missing reference program fails now, before anything is rendered or written; relative to
@@ -207,10 +266,16 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
                                          scenePath.string(), ro.spp, opt.jitter || cb.jitter.value_or(false) ? ", jitter on" : ""));
   ro.threads = opt.threads;
   ro.progress = !opt.quiet;
-  // ray tracer or rasteriser by render.algorithm; "radiosity" solved and drawn by spectral/radiosity
-  const RenderedFrame frame = scene.render.algorithm == spectral::GlobalAlgorithm::Radiosity
-                                  ? spectral::radiosity::renderRadiosityFrame(scene, ro).frame
-                                  : renderFrame(scene, ro);
+  // ray tracer or rasteriser by render.algorithm; "radiosity" solved and drawn by spectral/radiosity.
+  // Timed from the scene load to the film (acceleration structure and any solve included), as
+  // POV-Ray's parse + trace times are.
+  const auto renderStart = std::chrono::steady_clock::now();
+  std::optional<spectral::radiosity::RadiosityFrame> radiosityFrame;
+  if (scene.render.algorithm == spectral::GlobalAlgorithm::Radiosity)
+    radiosityFrame.emplace(spectral::radiosity::renderRadiosityFrame(scene, ro));
+  const RenderedFrame frame = radiosityFrame ? std::move(radiosityFrame->frame) : renderFrame(scene, ro);
+  const double oursSeconds =
+      loadSeconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
   RgbImage ours = workingSpaceImage(frame.film, scene.render.colorSpace);
   ours.source = (work / "ours.exr").string();
   writeRgbImage(ours.source, ours);
@@ -228,9 +293,9 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
   page.title = stem;
   page.sceneFile = scenePath.string();
   page.description = scene.description;
-  page.test.label = "ours (spectral)";
+  page.test.label = radiosityFrame ? "ours (spectral radiosity)" : "ours (spectral)";
   page.test.source = ours.source;
-  page.test.seconds = frame.stats.seconds;
+  page.test.seconds = oursSeconds;
   const char* samples = !jitter ? "the strata centres (fixed grid, as POV-Ray's +J0)" : "stratified, jittered";
   if (reference == spectral::ComparisonReference::OpenGL) samples = "the strata centres (fixed grid, as glref's)";
   page.test.settings = {{"algorithm", spectral::globalAlgorithmName(scene.render.algorithm)},
@@ -240,11 +305,54 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
                         {"threads", std::to_string(frame.stats.threads)},
                         {"working space", scene.render.colorSpace},
                         {"pixel samples", samples}};
-  if (reference == spectral::ComparisonReference::PovRay) page.test.settings.erase(page.test.settings.begin());
+  if (reference == spectral::ComparisonReference::PovRay && !radiosityFrame)
+    page.test.settings.erase(page.test.settings.begin());
+  if (radiosityFrame) {
+    const auto& sol = radiosityFrame->solution;
+    page.test.settings.push_back(
+        {"radiosity", fmt::format("{} elements, {} {}, unshot {:.3g} %; solve {:.2f} s (form factors {:.2f} s)", sol.elements,
+                                  sol.iterations, sol.settings.solver == spectral::RadiositySolver::Progressive ? "shots" : "sweeps",
+                                  100.0 * sol.residual, sol.seconds, sol.formFactorSeconds)});
+  }
+  page.test.settings.push_back({"render time", fmt::format("{:.3f} s: scene load {:.3f} s, then {}the render", oursSeconds,
+                                                           loadSeconds, radiosityFrame ? "the solve and " : "")});
   page.reference = ref.info;
   page.fidelity = ref.fidelity;
   page.fidelityOf = ref.fidelityOf;
+  page.referenceName = ref.name;
   page.indexHref = "index.html";
+  CompareOptions cmp;
+  cmp.colorSpace = scene.render.colorSpace;
+  SceneCompareResult r;
+
+  // A radiosity scene: also against our path-traced reference (the compare block's
+  // path_reference), on a page and an index row of its own, DIR/<stem>.path.html.
+  if (radiosityFrame) {
+    const spectral::PathReferenceSettings ps = cb.pathReference.value_or(spectral::PathReferenceSettings{});
+    ReferenceRender path = renderPathReference(scene, work, ps, ro, opt.pathSpp);
+    ReportPage pp = page;
+    pp.title = stem + " · path tracer";
+    pp.reference = path.info;
+    pp.fidelity = path.fidelity;
+    pp.fidelityOf = path.fidelityOf;
+    pp.referenceName = path.name;
+    pp.notes.push_back(fmt::format("The second comparison of this radiosity scene: against our own path tracer, whose "
+                                   "standard error is {}. The comparison against POV-Ray: {}.html.",
+                                   path.info.settings.back().second, stem));
+    if (!ps.reason.empty()) pp.notes.push_back("Limits: " + ps.reason);
+    page.notes.push_back(fmt::format("The same render against our path-traced reference: {}.path.html.", stem));
+    RgbImage a = ours, b = std::move(path.image);
+    if (ps.block > 1) {
+      a = blockMean(a, ps.block);
+      b = blockMean(b, ps.block);
+      pp.test.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", ps.block)});
+      pp.reference.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", ps.block)});
+    }
+    Agreement limits = agreementOf(ps);
+    r.pathReport = writeSceneReport(opt.outDir, stem + ".path", pp, a, b, cmp, limits);
+    r.pathReport->row.name = pp.title;
+    r.secondsPathReference = path.info.seconds;
+  }
 
   if (block > 1) {
     // Both images as means of block × block pixels (the compare block's "block"): what is
@@ -254,14 +362,11 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
     page.test.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
     page.reference.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
   }
-  CompareOptions cmp;
-  cmp.colorSpace = scene.render.colorSpace;
-  SceneCompareResult r;
   r.report = writeSceneReport(opt.outDir, stem, page, ours, reference_, cmp, agreement);
   r.povFile = ref.sceneFile;
   r.referenceName = ref.name;
   r.fidelity = ref.fidelity;
-  r.secondsOurs = frame.stats.seconds;
+  r.secondsOurs = oursSeconds;
   r.secondsPov = ref.info.seconds;
   return r;
 }

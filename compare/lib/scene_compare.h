@@ -28,6 +28,9 @@ struct SceneCompareOptions {
   // Jittered sub-pixel samples in both renderers; off (the default, or the scene's
   // compare.jitter), both use the same fixed grid when spp is a square up to 81.
   bool jitter = false;
+  // A radiosity scene's path-traced reference: samples per pixel, overriding its
+  // compare.path_reference.spp (0: that, default 256).
+  int pathSpp = 0;
 };
 
 struct SceneCompareResult {
@@ -36,12 +39,15 @@ struct SceneCompareResult {
   std::string referenceName = "POV-Ray";  // short name of the reference ("POV-Ray", "OpenGL", "ray tracer")
   FidelityTable fidelity;       // what the reference matches exactly, approximately, or not at all
   double secondsOurs = 0, secondsPov = 0;  // secondsPov: the reference's time, whichever it is
+  // A radiosity scene: the second comparison, against our path tracer (DIR/<stem>.path.html).
+  std::optional<SceneReport> pathReport;
+  double secondsPathReference = 0;
 };
 
 // Throws std::runtime_error (scene errors, POV-Ray failures) with a message naming the scene.
 SceneCompareResult compareScene(const std::filesystem::path& scenePath, const SceneCompareOptions& options);
 
-// The agreement limits of a scene's "compare" block (spectral/scene/comparison_settings.h).
-Agreement agreementOf(const spectral::ComparisonSettings& c);
+// The agreement limits of a scene's "compare" block or of its path_reference (spectral/scene/comparison_settings.h).
+Agreement agreementOf(const spectral::ComparisonLimits& c);
 
 }  // namespace spectral::compare

@@ -22,15 +22,30 @@ inline const char* comparisonReferenceName(ComparisonReference r) {
   return "?";
 }
 
-struct ComparisonSettings {
-  ComparisonReference reference = ComparisonReference::PovRay;
-  // Agreement limits on the per-pixel CIEDE2000 (mean, 99th percentile, maximum), on the
-  // fraction of pixels over the report's threshold, and lower limits on SSIM and PSNR (dB).
+// Agreement limits on the per-pixel CIEDE2000 (mean, 99th percentile, maximum), on the fraction
+// of pixels over the report's threshold, and lower limits on SSIM and PSNR (dB); unset: unchecked.
+struct ComparisonLimits {
   std::optional<double> maxMeanDeltaE, maxP99DeltaE, maxMaxDeltaE, maxFractionOver, minSsim, minPsnr;
-  std::string reason;         // why these limits
+  std::string reason;  // why these limits
+};
+
+// "path_reference" (radiosity scenes only): the second comparison of a radiosity render, against
+// our own spectral path tracer (algorithm "path") of the same scene file, with its own limits.
+// Its defaults make a reference whose noise is small against the elements' error at suite cost;
+// `compare run/suite --path-spp N` renders it converged (refscenes/README.md gives the figures).
+struct PathReferenceSettings : ComparisonLimits {
+  int spp = 256;          // the path tracer's samples per pixel
+  int wavelengths = 16;   // its wavelengths per sample
+  int maxDepth = 16;      // its bounces (Russian roulette after render.path's roulette_depth)
+  int block = 1;          // compare the means of block × block pixels (1–64)
+};
+
+struct ComparisonSettings : ComparisonLimits {
+  ComparisonReference reference = ComparisonReference::PovRay;
   int spp = 0;                // samples per pixel of both renders; 0: the scene's render.spp
   int block = 1;              // compare the means of block × block pixels (1–64)
   std::optional<bool> jitter;  // jittered sub-pixel samples in both; unset: the tool's choice
+  std::optional<PathReferenceSettings> pathReference;
 };
 
 }  // namespace spectral

@@ -98,26 +98,16 @@ class Builder {
     if (const auto* f = r.find("fog")) s.fog = parseFog(*f, r.path("fog"), parts_);
     s.spectra = spectra_.allNamed();
     if (s.render.algorithm == GlobalAlgorithm::Path) checkPhysicalReflectances(s);  // k_d ≤ 1 (path_reflectance_check.h)
+    if (s.comparison && s.comparison->pathReference && s.render.algorithm != GlobalAlgorithm::Radiosity)
+      failAt(jsonPointerAppend(r.path("compare"), "path_reference"),
+             fmt::format("a path-traced reference is the second comparison of a radiosity render: expected render.algorithm "
+                         "\"radiosity\", found \"{}\"", globalAlgorithmName(s.render.algorithm)));
     return s;
   }
 
  private:
-  ComparisonSettings comparison(const Json& j, const std::string& p) {
-    const ObjectReader r(j, p, "the compare block",
-                         {"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e", "max_fraction_over", "min_ssim", "min_psnr",
-                          "reason", "spp", "block", "jitter", "reference"});
-    ComparisonSettings c;
-    if (const auto* v = r.find("reference")) {
-      const std::string name = readString(*v, r.path("reference"));
-      bool known = false;
-      for (auto ref : {ComparisonReference::PovRay, ComparisonReference::OpenGL, ComparisonReference::RayTracer})
-        if (name == comparisonReferenceName(ref)) {
-          c.reference = ref;
-          known = true;
-        }
-      if (!known)
-        failAt(r.path("reference"), fmt::format("expected \"povray\", \"opengl\" or \"raytracer\", found \"{}\"", name));
-    }
+  // The limit keys of a compare block or of its path_reference.
+  static void readLimits(const ObjectReader& r, ComparisonLimits& c) {
     auto limit = [&](const char* key, std::optional<double>& out) {
       if (const auto* v = r.find(key)) {
         out = readNumber(*v, r.path(key));
@@ -131,9 +121,45 @@ class Builder {
     limit("min_ssim", c.minSsim);
     limit("min_psnr", c.minPsnr);
     if (const auto* v = r.find("reason")) c.reason = readString(*v, r.path("reason"));
+  }
+
+  ComparisonSettings comparison(const Json& j, const std::string& p) {
+    const ObjectReader r(j, p, "the compare block",
+                         {"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e", "max_fraction_over", "min_ssim", "min_psnr",
+                          "reason", "spp", "block", "jitter", "reference", "path_reference"});
+    ComparisonSettings c;
+    if (const auto* v = r.find("reference")) {
+      const std::string name = readString(*v, r.path("reference"));
+      bool known = false;
+      for (auto ref : {ComparisonReference::PovRay, ComparisonReference::OpenGL, ComparisonReference::RayTracer})
+        if (name == comparisonReferenceName(ref)) {
+          c.reference = ref;
+          known = true;
+        }
+      if (!known)
+        failAt(r.path("reference"), fmt::format("expected \"povray\", \"opengl\" or \"raytracer\", found \"{}\"", name));
+    }
+    readLimits(r, c);
     if (const auto* v = r.find("spp")) c.spp = static_cast<int>(readInteger(*v, r.path("spp"), 1, 1 << 20));
     if (const auto* v = r.find("block")) c.block = static_cast<int>(readInteger(*v, r.path("block"), 1, 64));
     if (const auto* v = r.find("jitter")) c.jitter = readBool(*v, r.path("jitter"));
+    if (const auto* v = r.find("path_reference")) {
+      const std::string pp = r.path("path_reference");
+      const ObjectReader pr(*v, pp, "the path-traced reference of a radiosity scene",
+                            {"max_mean_delta_e", "max_p99_delta_e", "max_max_delta_e", "max_fraction_over", "min_ssim",
+                             "min_psnr", "reason", "spp", "wavelengths", "max_depth", "block"});
+      PathReferenceSettings ps;
+      readLimits(pr, ps);
+      if (const auto* x = pr.find("spp")) ps.spp = static_cast<int>(readInteger(*x, pr.path("spp"), 1, 1 << 20));
+      if (const auto* x = pr.find("wavelengths")) {
+        ps.wavelengths = static_cast<int>(readInteger(*x, pr.path("wavelengths"), 1, 64));
+        if (!isSupportedWavelengthCount(ps.wavelengths))
+          failAt(pr.path("wavelengths"), fmt::format("expected {}, found {}", supportedWavelengthCountsText(), ps.wavelengths));
+      }
+      if (const auto* x = pr.find("max_depth")) ps.maxDepth = static_cast<int>(readInteger(*x, pr.path("max_depth"), 1, kMaxRenderDepth));
+      if (const auto* x = pr.find("block")) ps.block = static_cast<int>(readInteger(*x, pr.path("block"), 1, 64));
+      c.pathReference = ps;
+    }
     return c;
   }
 
