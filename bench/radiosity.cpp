@@ -5,12 +5,8 @@
 //                             the emitted power (10: 1 %, 1: 0.1 %), one solve per run, from the
 //                             elements to the solution; counters: elements, shots, form-factor
 //                             seconds, memory (elements + cached form-factor columns, MiB).
-// Not built: hierarchical radiosity (Hanrahan, Salzman & Aupperle 1991). The solver's columns are
-// O(n) each and a solve to 0.1 % shoots O(n) of them, so time grows as n²; past a few thousand
-// elements the hierarchy (links between clusters at the level the form-factor error bound allows)
-// is what scales. It needs a multi-level element tree and link refinement with an error oracle,
-// more than this step's time allowed; the element and form-factor layers are written so that a
-// hierarchy can reuse them (elementFormFactor between any two triangles).
+// Progressive refinement's columns are O(n) each and a solve to 0.1 % shoots O(n) of them, so its
+// time grows as n²; BM_Hierarchical (below) is what scales past a few thousand elements.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -77,6 +73,35 @@ BENCHMARK(BM_Progressive)
     ->Args({500, 10})
     ->Args({500, 1})
     ->Args({1000, 10})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// BM_Hierarchical/E/P   hierarchical radiosity (hierarchical.h) with the finest edge of E uniform
+//                       elements and bf_epsilon P·1e-6, to a sweep change of 1e-4: leaves, links,
+//                       form-factor seconds, memory (nodes + links + form-factor cache, MiB).
+void BM_Hierarchical(benchmark::State& state) {
+  Scene scene = cornell(static_cast<int>(state.range(0)));
+  scene.render.radiosity.solver = RadiositySolver::Hierarchical;
+  scene.render.radiosity.threshold = 1e-4f;
+  scene.render.radiosity.bfEpsilon = static_cast<float>(state.range(1)) * 1e-6f;
+  SolvedScene solved;
+  for (auto _ : state) solved = solveScene(scene, 0);
+  const SolveStats& st = solved.solution.stats;
+  state.counters["leaves"] = static_cast<double>(solved.mesh.elements.size());
+  state.counters["links"] = static_cast<double>(st.links);
+  state.counters["sweeps"] = st.iterations;
+  state.counters["ff_s"] = st.formFactorSeconds;
+  // Nodes ≈ 4/3 × leaves, each an element with ρ, E, B, G per side; a link 12 bytes; a cached
+  // form factor 4 + 8 (key) + the hash table's node (≈ 32).
+  const double nodes = 4.0 / 3.0 * static_cast<double>(solved.mesh.elements.size());
+  state.counters["mem_MiB"] = (nodes * (sizeof(Element) + sizeof(BinSpectrum) * 8) + static_cast<double>(st.links) * 12.0 +
+                               static_cast<double>(st.formFactors) * 44.0) / (1 << 20);
+}
+BENCHMARK(BM_Hierarchical)
+    ->Args({3200, 20})
+    ->Args({12800, 20})
+    ->Args({12800, 5})
+    ->Args({51200, 5})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -34,14 +34,18 @@ int runRadiosity(const RadiosityArgs& a) {
   outputs.commit();
   if (!a.quiet) {
     const auto& st = solved.solution.stats;
-    std::fprintf(stderr,
-                 "radiosity: %zu elements (max edge %g), %s: %d iterations, residual %.3g, %.2f s (form factors %.2f s); 1 %% unshot "
-                 "at %.2f s, 0.1 %% at %.2f s\n",
-                 solved.mesh.elements.size(), solved.mesh.maxEdge,
-                 scene.render.radiosity.solver == RadiositySolver::Progressive ? "progressive"
-                 : scene.render.radiosity.solver == RadiositySolver::GaussSeidel ? "gauss-seidel"
-                                                                                  : "jacobi",
-                 st.iterations, st.residual, st.seconds, st.formFactorSeconds, st.secondsTo1Percent, st.secondsTo01Percent);
+    std::string extra;
+    if (st.secondsTo1Percent >= 0.0)
+      extra += fmt::format("; 1 % unshot at {:.2f} s", st.secondsTo1Percent);
+    if (st.secondsTo01Percent >= 0.0) extra += fmt::format(", 0.1 % at {:.2f} s", st.secondsTo01Percent);
+    if (scene.render.radiosity.solver == RadiositySolver::Hierarchical)
+      extra += fmt::format("; {} links, {} passes", st.links, st.passes);
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("radiosity: {} elements (max edge {:g}), {}: {} iterations, residual {:.3g}, {:.2f} s (form factors "
+                             "{:.2f} s){}",
+                             solved.mesh.elements.size(), solved.mesh.maxEdge, radiositySolverName(scene.render.radiosity.solver),
+                             st.iterations, st.residual, st.seconds, st.formFactorSeconds, extra)
+                     .c_str());
   }
   return 0;
 }

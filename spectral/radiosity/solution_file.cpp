@@ -14,9 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-const char* solverName(RadiositySolver s) {
-  return s == RadiositySolver::GaussSeidel ? "gauss-seidel" : s == RadiositySolver::Jacobi ? "jacobi" : "progressive";
-}
+const char* solverName(RadiositySolver s) { return radiositySolverName(s); }
 
 [[noreturn]] void fail(const std::string& path, const std::string& ptr, const std::string& what) {
   throw std::runtime_error(fmt::format("{}: at {}: {}", path, ptr.empty() ? "/" : ptr, what));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hierarchical.h"
 #include "visibility.h"
 
 namespace spectral::radiosity {
@@ -202,7 +203,7 @@ void matrixSolve(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
     throw std::invalid_argument(fmt::format(
         "radiosity: render.radiosity.solver \"{}\" keeps the full form-factor matrix, for at most {} element sides; this scene has {} "
         "(use \"progressive\", or a larger max_edge)",
-        opt.solver == RadiositySolver::Jacobi ? "jacobi" : "gauss-seidel", kMaxMatrixSides, n));
+        radiositySolverName(opt.solver), kMaxMatrixSides, n));
   std::vector<float> F(n * n, 0.0f), col;  // F[row·n + c]: from side act[row] to side act[c]
   const auto ft = Clock::now();
   for (size_t c = 0; c < n; ++c) {
@@ -245,6 +246,8 @@ void matrixSolve(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
 }  // namespace
 
 Solution solve(const ElementMesh& mesh, const std::vector<BinSpectrum>& firstBounce, const Visibility& vis, const SolveOptions& opt) {
+  if (opt.solver == RadiositySolver::Hierarchical)
+    throw std::invalid_argument("radiosity: the hierarchical solver refines its own elements: call solveScene (hierarchical.h)");
   const auto start = Clock::now();
   const size_t sides = mesh.elements.size() * 2;
   Solution sol;
@@ -279,8 +282,28 @@ Solution solve(const ElementMesh& mesh, const std::vector<BinSpectrum>& firstBou
 }
 
 SolvedScene solveScene(const Scene& scene, int threads) {
+  const RadiositySettings& rs = scene.render.radiosity;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  if (rs.solver == RadiositySolver::Hierarchical) {
+    // The finest edge h from the settings as for the uniform elements, the roots at h·2^levels.
+    const float h = buildElements(scene, rs).maxEdge;
+    RadiositySettings coarse = rs;
+    coarse.elements = 0;
+    coarse.maxEdge = std::ldexp(h, rs.levels);
+    const ElementMesh roots = buildElements(scene, coarse);
+    const Visibility vis(roots);
+    HierarchicalOptions ho;
+    ho.finestEdge = h;
+    ho.bfEpsilon = rs.bfEpsilon;
+    ho.passes = rs.passes;
+    ho.threshold = rs.threshold;
+    ho.maxIterations = rs.maxIterations;
+    SolvedScene out;
+    arena.execute([&] { out = solveHierarchical(scene, roots, vis, ho); });
+    return out;
+  }
   SolvedScene out;
-  out.mesh = buildElements(scene, scene.render.radiosity);
+  out.mesh = buildElements(scene, rs);
   const Visibility vis(out.mesh);
   SolveOptions opt;
   opt.solver = scene.render.radiosity.solver;
@@ -289,7 +312,6 @@ SolvedScene solveScene(const Scene& scene, int threads) {
   opt.ambient = scene.render.radiosity.ambient;
   opt.threads = threads;
   std::vector<BinSpectrum> fb;
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] { fb = directFirstBounce(scene, out.mesh, vis); });
   out.solution = solve(out.mesh, fb, vis, opt);
   return out;

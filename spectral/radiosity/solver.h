@@ -36,6 +36,8 @@ struct SolveStats {
   double seconds = 0.0, formFactorSeconds = 0.0;
   std::uint64_t formFactors = 0;  // element-side pairs evaluated (progressive: columns computed × sides)
   double secondsTo1Percent = -1.0, secondsTo01Percent = -1.0;  // progressive: first time below 1 %, 0.1 %
+  std::uint64_t links = 0;  // hierarchical: links of the last pass
+  int passes = 0;           // hierarchical: refine-and-solve passes
 };
 
 struct Solution {

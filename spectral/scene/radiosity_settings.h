@@ -5,8 +5,14 @@
 namespace spectral {
 
 // progressive: Cohen, Chen, Wallace & Greenberg 1988 (shoot the most unshot power first);
-// gauss-seidel / jacobi: the full matrix B = E + ρ·F·B iterated (small scenes only).
-enum class RadiositySolver { Progressive, GaussSeidel, Jacobi };
+// gauss-seidel / jacobi: the full matrix B = E + ρ·F·B iterated (small scenes only);
+// hierarchical: Hanrahan, Salzman & Aupperle 1991 (links between element quadtrees at the level
+// the transported power allows; spectral/radiosity/hierarchical.h).
+enum class RadiositySolver { Progressive, GaussSeidel, Jacobi, Hierarchical };
+
+// The solver's name in scene and solution files; every place that reads or writes one uses these.
+inline constexpr const char* kRadiositySolverNames[] = {"progressive", "gauss-seidel", "jacobi", "hierarchical"};
+inline const char* radiositySolverName(RadiositySolver s) { return kRadiositySolverNames[static_cast<int>(s)]; }
 
 struct RadiositySettings {
   // Target element count (0: use max_edge alone). When given, the largest element edge is chosen
@@ -22,6 +28,14 @@ struct RadiositySettings {
   RadiositySolver solver = RadiositySolver::Progressive;
   // The ambient term of Cohen et al. (1988) added to the displayed radiosity (progressive).
   bool ambient = true;
+  // Hierarchical: the finest element edge is h (from elements / max_edge as above); the patches
+  // are cut into roots of edge h·2^levels, whose quadtrees go down to h where a link needs it.
+  int levels = 4;
+  // Hierarchical: a link from source s to receiver r is refined while the power it carries,
+  // ρ_r·F̃_rs·∫B_s dλ·A_r (F̃ the oracle's estimate), exceeds bf_epsilon × the emitted power.
+  float bfEpsilon = 2e-5f;
+  // Hierarchical: refine-and-solve passes (the first refines by the emitters' power alone).
+  int passes = 3;
 };
 
 }  // namespace spectral

@@ -67,9 +67,11 @@ TessellationOptions tessellationOptions(const Json& j, const std::string& p) {
   return t;
 }
 
-// render.radiosity: {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient"}.
+// render.radiosity: {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient",
+// "levels", "bf_epsilon", "passes"}.
 RadiositySettings radiositySettings(const Json& j, const std::string& p) {
-  const ObjectReader r(j, p, "the radiosity settings", {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient"});
+  const ObjectReader r(j, p, "the radiosity settings",
+                       {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient", "levels", "bf_epsilon", "passes"});
   RadiositySettings s;
   if (const auto* v = r.find("elements")) s.elements = static_cast<int>(readInteger(*v, r.path("elements"), 0, 1000000));
   if (const auto* v = r.find("max_edge")) s.maxEdge = readNonNegative(*v, r.path("max_edge"));
@@ -80,10 +82,17 @@ RadiositySettings radiositySettings(const Json& j, const std::string& p) {
   }
   if (const auto* v = r.find("max_iterations")) s.maxIterations = static_cast<int>(readInteger(*v, r.path("max_iterations"), 1, 100000000));
   if (const auto* v = r.find("solver")) {
-    static const RadiositySolver k[] = {RadiositySolver::Progressive, RadiositySolver::GaussSeidel, RadiositySolver::Jacobi};
-    s.solver = k[readChoice(*v, r.path("solver"), {"progressive", "gauss-seidel", "jacobi"})];
+    s.solver = static_cast<RadiositySolver>(
+        readChoice(*v, r.path("solver"), std::vector<std::string>(std::begin(kRadiositySolverNames), std::end(kRadiositySolverNames))));
   }
   if (const auto* v = r.find("ambient")) s.ambient = readBool(*v, r.path("ambient"));
+  if (const auto* v = r.find("levels")) s.levels = static_cast<int>(readInteger(*v, r.path("levels"), 0, 12));
+  if (const auto* v = r.find("bf_epsilon")) {
+    s.bfEpsilon = readPositive(*v, r.path("bf_epsilon"));
+    if (!(s.bfEpsilon < 1.0f))
+      failAt(r.path("bf_epsilon"), fmt::format("expected the link power to refine at, over the emitted power, 0 < ε < 1, found {}", s.bfEpsilon));
+  }
+  if (const auto* v = r.find("passes")) s.passes = static_cast<int>(readInteger(*v, r.path("passes"), 1, 20));
   return s;
 }
 

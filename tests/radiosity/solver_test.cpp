@@ -208,6 +208,12 @@ TEST(RadiositySolver, StressSliversTouchingInterpenetratingAndBoundaryEmitters) 
     expectFiniteNonNegative(r.sol);
     EXPECT_GT(r.sol.B[0][10], 0.0f);
   }
+  // The hierarchy splits the same slivers and crossing quads further (hierarchical.h).
+  s.render.radiosity.solver = RadiositySolver::Hierarchical;
+  s.render.radiosity.levels = 2;
+  const SolvedScene h = solveScene(s, 0);
+  expectFiniteNonNegative(h.solution);
+  EXPECT_GT(h.mesh.elements.size(), 0u);
 }
 
 }  // namespace
