@@ -115,11 +115,31 @@ double elementFormFactor(const ElementMesh& mesh, size_t j, int t, size_t i, int
   }
   if (!anyFront || !anyAbove) return 0.0;
 
+  // The visibility probe: when every segment between the receiver's and the source's corners and
+  // centroids (4 × 4, the corners moved 1 % towards their centroid) is unblocked, nothing stands
+  // between the two and the per-point rays are skipped (V = 1). Otherwise each point's rays decide.
+  bool unoccluded = false;
+  if (vis && opt.visibilityProbe) {
+    const V3d rc = d3(R.centroid), sc = d3(S.centroid);
+    const V3d rp[4] = {rc, rec[0] + 0.01 * (rc - rec[0]), rec[1] + 0.01 * (rc - rec[1]), rec[2] + 0.01 * (rc - rec[2])};
+    const V3d sp[4] = {sc, src[0] + 0.01 * (sc - src[0]), src[1] + 0.01 * (sc - src[1]), src[2] + 0.01 * (sc - src[2])};
+    unoccluded = true;
+    for (int a = 0; a < 4 && unoccluded; ++a)
+      for (int b = 0; b < 4 && unoccluded; ++b) {
+        const V3d d = sp[b] - rp[a];
+        const double len = d.length();
+        if (!(len > 0.0)) continue;
+        const Imath::V3f xf(static_cast<float>(rp[a].x), static_cast<float>(rp[a].y), static_cast<float>(rp[a].z));
+        const Imath::V3f dir(static_cast<float>(d.x / len), static_cast<float>(d.y / len), static_cast<float>(d.z / len));
+        unoccluded = vis->visible(xf, dir, static_cast<float>(len), static_cast<float>(1e-4 * len));
+      }
+  }
+
   const int order = quadratureOrder(R, S, opt.maxOrder);
   // Touching or overlapping neighbours (the order at its cap): the receiver is also cut into
   // m² sub-triangles, so that the d·log d behaviour at a shared edge is resolved.
   const int m = order >= opt.maxOrder && nearFactor(R, S) ? std::max(1, opt.nearSubdivision) : 1;
-  const int rays = vis ? std::max(1, opt.visibilityRays) : 0;
+  const int rays = vis && !unoccluded ? std::max(1, opt.visibilityRays) : 0;
   const auto& rule = triangleRule(order);
   double sum = 0.0;
   V3d clipped[8];

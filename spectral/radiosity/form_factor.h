@@ -34,6 +34,9 @@ struct FormFactorOptions {
   int maxOrder = 6;        // quadrature order cap (order² points), used for neighbours
   int visibilityRays = 4;  // rays per receiver point (1: to the source's centroid)
   int nearSubdivision = 4; // touching neighbours: the receiver cut into this² sub-triangles
+  // Skip the per-point rays of a pair whose 16 probe segments (corners and centroids) are all
+  // unblocked (form_factor.cpp): an occluder that none of them meets is missed.
+  bool visibilityProbe = true;
 };
 
 // Whether the two are neighbours (their sizes at least 1.2 × their centroids' distance): the

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <Imath/ImathBox.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -68,6 +71,25 @@ DisplaySolution displaySolution(const Scene& scene, const ElementMesh& mesh, con
       }
     }
   }
+  // An emitter lying in another surface's plane (the measured Cornell box's light lies in its
+  // ceiling's plane) ties with it in the raster path's depth test, and the two z-fight. The
+  // drawn vertices of emitting elements are moved off the plane, along the side they emit from,
+  // by 1e-5 of the scene's extent (0.01 mm in the Cornell box), so the emitter is what is seen.
+  Imath::Box3f bounds;
+  for (const auto& p : mesh.positions) bounds.extendBy(p);
+  const float shift = bounds.isEmpty() ? 0.0f : 1e-5f * (bounds.max - bounds.min).length();
+  std::vector<Imath::V3f> offset(mesh.positions.size(), Imath::V3f(0.0f));
+  for (size_t e = 0; e < mesh.elements.size(); ++e) {
+    const Element& el = mesh.elements[e];
+    if (el.shape < 0) continue;
+    for (int side = 0; side < 2; ++side) {
+      const BinSpectrum& em = mesh.emit[e][static_cast<size_t>(side)];
+      if (!(*std::max_element(em.begin(), em.end()) > 0.0f)) continue;
+      for (int v : el.v) offset[static_cast<size_t>(v)] += side == 0 ? el.normal : -el.normal;
+    }
+  }
+  for (size_t v = 0; v < offset.size(); ++v)
+    if (offset[v].length() > 0.0f) d.vertices[v] += offset[v].normalized() * shift;
   d.front.assign(mesh.positions.size(), BinSpectrum{});
   d.back.assign(mesh.positions.size(), BinSpectrum{});
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
