@@ -1,6 +1,12 @@
 #include "radiosity_frame.h"
 
+#include <fmt/format.h>
+
 #include <memory>
+#include <stdexcept>
+
+#include "final_gather.h"
+#include "spectral/render/renderer.h"
 
 namespace spectral::radiosity {
 
@@ -28,18 +34,37 @@ std::shared_ptr<const VertexRadiance> vertexRadiance(const DisplaySolution& s) {
 }
 
 RadiosityFrame renderRadiosityFrame(const Scene& scene, const RenderOptions& options, const DisplaySolution* loaded) {
+  const bool gather = scene.render.radiosity.display == RadiosityDisplay::Gather;
+  if (gather && loaded)
+    throw std::invalid_argument(fmt::format(
+        "{}: render.radiosity.display \"gather\" traces the elements' reflectances and emission, which a solution file does "
+        "not hold: render without --solution (it solves again), or with display \"gouraud\"",
+        scene.path));
   DisplaySolution solution;
   bool solved = false;
+  std::shared_ptr<const IntegratorSource> gatherer;
   if (loaded) {
     solution = *loaded;
   } else {
     const SolvedScene s = solveScene(scene, options.threads);
     solution = displaySolution(scene, s.mesh, s.solution);
+    if (gather) gatherer = finalGather(scene, s.mesh, solution, scene.render.radiosity.gatherRays);
     solved = true;
+  }
+  FrameStats st;
+  if (gatherer) {
+    // The ray tracer's camera, pixel samples and film; the gather's illumination.
+    RenderOptions o = options;
+    o.integrators = gatherer;
+    Renderer r(scene, o);
+    Film film = r.render();
+    st.seconds = r.stats().seconds;
+    st.threads = r.stats().threads;
+    st.rays = r.stats().rays;
+    return RadiosityFrame{RenderedFrame{std::move(film), st}, std::move(solution), solved};
   }
   RasterRenderer r(scene, options, vertexRadiance(solution));
   Film film = r.render();
-  FrameStats st;
   st.seconds = r.stats().seconds;
   st.threads = r.stats().threads;
   st.rays = r.stats().rays;

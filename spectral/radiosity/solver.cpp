@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "hierarchical.h"
+#include "point_lights.h"
 #include "visibility.h"
 
 namespace spectral::radiosity {
@@ -25,14 +26,7 @@ double power(const BinSpectrum& b, float area) { return binIntegral(b) * area; }
 
 std::vector<BinSpectrum> directFirstBounce(const Scene& scene, const ElementMesh& mesh, const Visibility& vis) {
   std::vector<BinSpectrum> out(mesh.elements.size() * 2, BinSpectrum{});
-  std::vector<size_t> lights;
-  std::vector<BinSpectrum> I;
-  for (size_t l = 0; l < scene.lights.size(); ++l) {
-    const Light& L = scene.lights[l];
-    if (L.is<AmbientLight>() || L.is<AreaLight>()) continue;
-    lights.push_back(l);
-    I.push_back(binMeans(L.intensity));
-  }
+  const PointLights lights(scene);
   if (lights.empty()) return out;
   const auto& rule = triangleRule(2);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.elements.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
@@ -41,27 +35,16 @@ std::vector<BinSpectrum> directFirstBounce(const Scene& scene, const ElementMesh
       if (mesh.rho[e] == BinSpectrum{}) continue;
       const Imath::V3f a = mesh.positions[static_cast<size_t>(el.v[0])], b = mesh.positions[static_cast<size_t>(el.v[1])],
                        c = mesh.positions[static_cast<size_t>(el.v[2])];
+      const float eps = 1e-4f * std::max(el.diameter, 1e-6f);
+      auto visible = [&](const Imath::V3f& x, const Imath::V3f& dir, float distance) { return vis.visible(x, dir, distance, eps); };
       for (int side = 0; side < 2; ++side) {
         if (!mesh.active(e, side)) continue;
         const Imath::V3f n = side == 0 ? el.normal : -el.normal;
         BinSpectrum E{};
         for (const TrianglePoint& q : rule) {
           const Imath::V3f x = a + static_cast<float>(q.u) * (b - a) + static_cast<float>(q.v) * (c - a);
-          for (size_t k = 0; k < lights.size(); ++k) {
-            const Light& L = scene.lights[lights[k]];
-            if (!lightCanReach(L, x, n)) continue;
-            const int samples = lightSampleCount(L);
-            for (int s = 0; s < samples; ++s) {
-              LightSample ls;
-              if (!sampleLight(L, x, s, 0.5f, 0.5f, ls)) continue;
-              const float cosT = n.dot(ls.L);
-              if (!(cosT > 0.0f) || !(ls.factor > 0.0f)) continue;
-              const float eps = 1e-4f * std::max(el.diameter, 1e-6f);
-              if (!vis.visible(x, ls.L, ls.distance, eps)) continue;
-              const float f = static_cast<float>(q.w) * ls.factor * cosT / static_cast<float>(samples);
-              for (int bin = 0; bin < kBins; ++bin) E[static_cast<size_t>(bin)] += f * I[k][static_cast<size_t>(bin)];
-            }
-          }
+          const BinSpectrum Eq = lights.irradiance(x, n, visible);
+          for (int bin = 0; bin < kBins; ++bin) E[static_cast<size_t>(bin)] += static_cast<float>(q.w) * Eq[static_cast<size_t>(bin)];
         }
         BinSpectrum& o = out[2 * e + static_cast<size_t>(side)];
         for (int bin = 0; bin < kBins; ++bin) o[static_cast<size_t>(bin)] = mesh.rho[e][static_cast<size_t>(bin)] * E[static_cast<size_t>(bin)];

@@ -3,6 +3,10 @@
 // the illumination (local, Whitted, Hall: scene_integrator.h).
 #pragma once
 #include <cstdint>
+#include <memory>
+#include <type_traits>
+
+#include "../core/wavelength_counts.h"
 
 #include "../core/sampled_spectrum.h"
 #include "../core/wavelengths.h"
@@ -52,6 +56,18 @@ class Integrator {
   // at the integrator's first dimension; counters receive the rays traced here.
   virtual SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                                 RayCounters& counters) const = 0;
+};
+
+// An integrator from outside the ray tracer's own choice (integrator_factory.h), given in
+// RenderOptions::integrators: the renderer then owns camera, pixels, samples and film as for
+// every algorithm, and this integrator the illumination. The radiosity solution's final gather
+// (spectral/radiosity/final_gather.h) is one. One factory function per supported N.
+class IntegratorSource {
+ public:
+  virtual ~IntegratorSource() = default;
+#define SPECTRAL_DETAIL_SOURCE_MAKE(a, n) virtual std::unique_ptr<Integrator<n>> make(std::integral_constant<int, n>) const = 0;
+  SPECTRAL_FOR_COUNTS(SPECTRAL_DETAIL_SOURCE_MAKE, _)
+#undef SPECTRAL_DETAIL_SOURCE_MAKE
 };
 
 }  // namespace spectral

@@ -7,22 +7,12 @@
 #include "../models/area_emitter.h"
 #include "../models/light_sources.h"
 #include "../models/texture_lookup.h"
+#include "cosine_hemisphere.h"
 #include "surface_uv.h"
 
 namespace spectral {
 
 namespace {
-
-// A direction of the cosine-weighted hemisphere around the unit normal n (Malley's method on
-// Shirley & Chiu's concentric disc).
-Imath::V3f cosineHemisphere(const Imath::V3f& n, float u0, float u1) {
-  float x = 0.0f, y = 0.0f;
-  concentricDisc(u0, u1, x, y);
-  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  Imath::V3f t1, t2;
-  orthonormalBasis(n, t1, t2);
-  return (x * t1 + y * t2 + z * n).normalized();
-}
 
 bool finite(const Imath::V3f& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 

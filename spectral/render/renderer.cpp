@@ -136,6 +136,12 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
   // Constructing the integrator checks the scene now, before any pixel is rendered.
   const Spectrum* shape = nullptr;
   withWavelengthCount(opt_.wavelengths, [&](auto n) {
+    if (opt_.integrators) {
+      IntegratorChoice<n> given;
+      given.full = opt_.integrators->make(n);
+      integrators_->choice.emplace<IntegratorChoice<n>>(std::move(given));
+      return;
+    }
     auto& c = integrators_->choice.emplace<IntegratorChoice<n>>(chooseIntegrator<n>(scene_, *geometry_, opt_.skip));
     if (c.reduced) shape = &c.reduced->shape();
   });

@@ -54,6 +54,9 @@ struct RenderOptions {
   // Per-pixel standard error of the estimate (path_pixel_error.h): the film keeps second moments; on by
   // default for "algorithm": "path".
   bool pixelErrors = false;
+  // An integrator supplied from outside (integrator.h, IntegratorSource): used instead of the
+  // one the scene's algorithm chooses. Unset: the scene's own.
+  std::shared_ptr<const IntegratorSource> integrators;
 
   // The scene file's "render" block (wavelengths, spp, seed, sampling, filter); the rest default.
   static RenderOptions fromScene(const RenderSettings& s);

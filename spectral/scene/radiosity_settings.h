@@ -14,6 +14,11 @@ enum class RadiositySolver { Progressive, GaussSeidel, Jacobi, Hierarchical };
 inline constexpr const char* kRadiositySolverNames[] = {"progressive", "gauss-seidel", "jacobi", "hierarchical"};
 inline const char* radiositySolverName(RadiositySolver s) { return kRadiositySolverNames[static_cast<int>(s)]; }
 
+// How the solution is drawn: Gouraud interpolation of the vertex radiances on the raster path,
+// or the ray-traced final gather (spectral/radiosity/final_gather.h).
+enum class RadiosityDisplay { Gouraud, Gather };
+inline constexpr const char* kRadiosityDisplayNames[] = {"gouraud", "gather"};
+
 struct RadiositySettings {
   // Target element count (0: use max_edge alone). When given, the largest element edge is chosen
   // as √(total area / elements), or max_edge if that is smaller.
@@ -36,6 +41,8 @@ struct RadiositySettings {
   float bfEpsilon = 2e-5f;
   // Hierarchical: refine-and-solve passes (the first refines by the emitters' power alone).
   int passes = 3;
+  RadiosityDisplay display = RadiosityDisplay::Gouraud;
+  int gatherRays = 16;  // the final gather's rays per camera sample (and as many light samples)
 };
 
 }  // namespace spectral

@@ -68,10 +68,11 @@ TessellationOptions tessellationOptions(const Json& j, const std::string& p) {
 }
 
 // render.radiosity: {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient",
-// "levels", "bf_epsilon", "passes"}.
+// "levels", "bf_epsilon", "passes", "display", "gather_rays"}.
 RadiositySettings radiositySettings(const Json& j, const std::string& p) {
   const ObjectReader r(j, p, "the radiosity settings",
-                       {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient", "levels", "bf_epsilon", "passes"});
+                       {"elements", "max_edge", "threshold", "max_iterations", "solver", "ambient", "levels", "bf_epsilon", "passes",
+                        "display", "gather_rays"});
   RadiositySettings s;
   if (const auto* v = r.find("elements")) s.elements = static_cast<int>(readInteger(*v, r.path("elements"), 0, 1000000));
   if (const auto* v = r.find("max_edge")) s.maxEdge = readNonNegative(*v, r.path("max_edge"));
@@ -93,6 +94,10 @@ RadiositySettings radiositySettings(const Json& j, const std::string& p) {
       failAt(r.path("bf_epsilon"), fmt::format("expected the link power to refine at, over the emitted power, 0 < ε < 1, found {}", s.bfEpsilon));
   }
   if (const auto* v = r.find("passes")) s.passes = static_cast<int>(readInteger(*v, r.path("passes"), 1, 20));
+  if (const auto* v = r.find("display"))
+    s.display = static_cast<RadiosityDisplay>(
+        readChoice(*v, r.path("display"), std::vector<std::string>(std::begin(kRadiosityDisplayNames), std::end(kRadiosityDisplayNames))));
+  if (const auto* v = r.find("gather_rays")) s.gatherRays = static_cast<int>(readInteger(*v, r.path("gather_rays"), 1, 4096));
   return s;
 }
 
