@@ -73,6 +73,11 @@ BENCHMARK(BM_Progressive)
     ->Args({500, 10})
     ->Args({500, 1})
     ->Args({1000, 10})
+    ->Args({1000, 1})
+    ->Args({3200, 10})
+    ->Args({3200, 1})
+    ->Args({12800, 10})
+    ->Args({12800, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
