@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -153,24 +154,39 @@ ReferenceRender renderOpenGL(const Scene& scene, const fs::path& scenePath, cons
   return r;
 }
 
+// One of our own renders as a reference: rendered and timed (the renderer's set-up included),
+// its image in the working space written to `file`.
+struct OwnRender {
+  ReferenceRender ref;
+  std::shared_ptr<const Film> film;
+  int threads = 0;
+};
+OwnRender renderOwn(const Scene& traced, const RenderOptions& ro, const fs::path& file, const std::string& colorSpace,
+                    std::string label) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Renderer renderer(traced, ro);
+  OwnRender o;
+  o.film = std::make_shared<const Film>(renderer.render());
+  o.ref.info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.threads = renderer.stats().threads;
+  o.ref.image = workingSpaceImage(*o.film, colorSpace);
+  o.ref.image.source = file.string();
+  writeRgbImage(o.ref.image.source, o.ref.image);
+  o.ref.info.label = std::move(label);
+  o.ref.info.source = o.ref.image.source;
+  return o;
+}
+
 ReferenceRender renderRayTracer(const Scene& scene, const fs::path& work, const RenderOptions& ro) {
   Scene traced = scene;
   traced.render.algorithm = spectral::GlobalAlgorithm::Local;
-  const auto t0 = std::chrono::steady_clock::now();
-  Renderer renderer(traced, ro);
-  const Film film = renderer.render();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ReferenceRender r;
-  r.image = workingSpaceImage(film, scene.render.colorSpace);
-  r.image.source = (work / "raytracer.exr").string();
-  writeRgbImage(r.image.source, r.image);
-  r.info.label = "ours, ray traced (algorithm local, with shadows)";
-  r.info.source = r.image.source;
-  r.info.seconds = seconds;
+  OwnRender own = renderOwn(traced, ro, work / "raytracer.exr", scene.render.colorSpace,
+                            "ours, ray traced (algorithm local, with shadows)");
+  ReferenceRender r = std::move(own.ref);
   r.info.settings = {{"algorithm", "local (the ray tracer)"},
                      {"wavelengths", std::to_string(ro.wavelengths)},
                      {"samples per pixel", std::to_string(ro.spp)},
-                     {"threads", std::to_string(renderer.stats().threads)}};
+                     {"threads", std::to_string(own.threads)}};
   const std::string algo = spectral::globalAlgorithmName(scene.render.algorithm);
   r.fidelity.add("lights and local models", Fidelity::Exact, "the same code (spectral/models) evaluated per pixel");
   r.fidelity.add("camera and pixel samples", Fidelity::Exact, "the same camera and sub-pixel samples");
@@ -188,7 +204,6 @@ ReferenceRender renderRayTracer(const Scene& scene, const fs::path& work, const 
 // block's path_reference), unbiased for the same light transport, with its standard error.
 ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, const spectral::PathReferenceSettings& ps,
                                     const RenderOptions& base, int sppOverride) {
-  const auto t0 = std::chrono::steady_clock::now();
   Scene traced = scene;
   traced.render.algorithm = spectral::GlobalAlgorithm::Path;
   traced.render.maxDepth = ps.maxDepth;
@@ -197,23 +212,15 @@ ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, co
   ro.wavelengths = ps.wavelengths;
   ro.pixelSampling = PixelSampling::Jitter;  // unbiased pixel integral (stratified by the sampler)
   ro.pixelErrors = true;
-  Renderer renderer(traced, ro);
-  const Film film = renderer.render();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const PixelErrorFilm errors(film);
-  ReferenceRender r;
-  r.image = workingSpaceImage(film, scene.render.colorSpace);
-  r.image.source = (work / "path_reference.exr").string();
-  writeRgbImage(r.image.source, r.image);
-  r.info.label = "ours, path traced (the reference)";
-  r.info.source = r.image.source;
-  r.info.seconds = seconds;
+  OwnRender own = renderOwn(traced, ro, work / "path_reference.exr", scene.render.colorSpace, "ours, path traced (the reference)");
+  const PixelErrorFilm errors(*own.film);
+  ReferenceRender r = std::move(own.ref);
   r.info.settings = {{"algorithm", "path (NEE + MIS, Russian roulette; unbiased)"},
                      {"wavelengths", std::to_string(ro.wavelengths)},
                      {"samples per pixel", std::to_string(ro.spp)},
                      {"max depth", std::to_string(ps.maxDepth)},
                      {"seed", std::to_string(ro.seed)},
-                     {"threads", std::to_string(renderer.stats().threads)},
+                     {"threads", std::to_string(own.threads)},
                      {"standard error", fmt::format("{:.2f} % of the luminance, image mean (per pixel, before any block means)",
                                                     100.0 * errors.meanRelativeError())}};
   r.fidelity.add("light transport", Fidelity::Exact,

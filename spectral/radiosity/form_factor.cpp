@@ -92,28 +92,38 @@ int quadratureOrder(const Element& receiver, const Element& source, int maxOrder
   return std::clamp(order, 1, std::max(1, maxOrder));
 }
 
+bool facingPair(const ElementMesh& mesh, size_t j, int t, size_t i, int s, FacingPair& f) {
+  const Element& R = mesh.elements[j];
+  const Element& S = mesh.elements[i];
+  f.nr = d3(R.normal) * (t == 0 ? 1.0 : -1.0);
+  f.ns = d3(S.normal) * (s == 0 ? 1.0 : -1.0);
+  for (int k = 0; k < 3; ++k) {
+    f.src[k] = d3(mesh.positions[static_cast<size_t>(S.v[static_cast<size_t>(k)])]);
+    f.rec[k] = d3(mesh.positions[static_cast<size_t>(R.v[static_cast<size_t>(k)])]);
+  }
+  f.eps = 1e-5 * (R.diameter + S.diameter);
+  bool anyFront = false, anyAbove = false;
+  for (int k = 0; k < 3; ++k) {
+    anyFront |= f.ns.dot(f.rec[k] - f.src[0]) > f.eps;
+    anyAbove |= f.nr.dot(f.src[k] - f.rec[0]) > f.eps;
+  }
+  return anyFront && anyAbove;
+}
+
 double elementFormFactor(const ElementMesh& mesh, size_t j, int t, size_t i, int s, const Visibility* vis,
                          const FormFactorOptions& opt) {
   if (i == j) return 0.0;
   const Element& R = mesh.elements[j];
   const Element& S = mesh.elements[i];
-  const V3d nr = d3(R.normal) * (t == 0 ? 1.0 : -1.0);
-  const V3d ns = d3(S.normal) * (s == 0 ? 1.0 : -1.0);
-  const V3d src[3] = {d3(mesh.positions[static_cast<size_t>(S.v[0])]), d3(mesh.positions[static_cast<size_t>(S.v[1])]),
-                      d3(mesh.positions[static_cast<size_t>(S.v[2])])};
-  const V3d rec[3] = {d3(mesh.positions[static_cast<size_t>(R.v[0])]), d3(mesh.positions[static_cast<size_t>(R.v[1])]),
-                      d3(mesh.positions[static_cast<size_t>(R.v[2])])};
   // Quick rejection: the receiver wholly behind the source's side s, or the source wholly behind
-  // the receiver's side t.
-  // Coplanar elements (within float rounding of the positions: 1e-5 of their size) see nothing
-  // of each other; Lambert's sum would give the winding number of a degenerate sliver there.
-  const double eps = 1e-5 * (R.diameter + S.diameter);
-  bool anyFront = false, anyAbove = false;
-  for (int k = 0; k < 3; ++k) {
-    anyFront |= ns.dot(rec[k] - src[0]) > eps;
-    anyAbove |= nr.dot(src[k] - rec[0]) > eps;
-  }
-  if (!anyFront || !anyAbove) return 0.0;
+  // the receiver's side t (facingPair).
+  FacingPair fp;
+  if (!facingPair(mesh, j, t, i, s, fp)) return 0.0;
+  const V3d& nr = fp.nr;
+  const V3d& ns = fp.ns;
+  const V3d* src = fp.src;
+  const V3d* rec = fp.rec;
+  const double eps = fp.eps;
 
   // The visibility probe: when every segment between the receiver's and the source's corners and
   // centroids (4 × 4, the corners moved 1 % towards their centroid) is unblocked, nothing stands

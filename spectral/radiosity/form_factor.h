@@ -47,6 +47,18 @@ bool nearFactor(const Element& receiver, const Element& source);
 // maxOrder for neighbours (then with nearSubdivision² sub-triangles).
 int quadratureOrder(const Element& receiver, const Element& source, int maxOrder);
 
+// Receiver j (side t) and source i (side s) in double precision, and whether they can exchange
+// light at all: some corner of each in front of the other's side by more than eps = 1e-5 of their
+// sizes (coplanar elements see nothing of each other; Lambert's sum would give the winding
+// number of a degenerate sliver there). elementFormFactor's quick rejection, and the
+// hierarchical solver's oracle's.
+struct FacingPair {
+  Imath::V3d rec[3], src[3];  // corners
+  Imath::V3d nr, ns;          // the sides' normals
+  double eps = 0.0;
+};
+bool facingPair(const ElementMesh& mesh, size_t j, int t, size_t i, int s, FacingPair& out);
+
 // F from element j, side t to element i, side s (0 front, 1 back), as above.
 double elementFormFactor(const ElementMesh& mesh, size_t j, int t, size_t i, int s, const Visibility* vis,
                          const FormFactorOptions& opt);

@@ -87,21 +87,14 @@ class Tree {
 // −1 when the two cannot see each other at all (elementFormFactor's rejection test), 0 when none
 // of the five points sees the source though some other point may (then the link is made as it is).
 double oracle(const ElementMesh& m, size_t rn, int rt, size_t sn, int ss) {
+  FacingPair fp;
+  if (!facingPair(m, rn, rt, sn, ss, fp)) return -1.0;
   const Element& R = m.elements[rn];
-  const Element& S = m.elements[sn];
-  const V3d nr = d3(R.normal) * (rt == 0 ? 1.0 : -1.0);
-  const V3d ns = d3(S.normal) * (ss == 0 ? 1.0 : -1.0);
-  const V3d src[3] = {d3(m.positions[static_cast<size_t>(S.v[0])]), d3(m.positions[static_cast<size_t>(S.v[1])]),
-                      d3(m.positions[static_cast<size_t>(S.v[2])])};
-  const V3d rec[3] = {d3(m.positions[static_cast<size_t>(R.v[0])]), d3(m.positions[static_cast<size_t>(R.v[1])]),
-                      d3(m.positions[static_cast<size_t>(R.v[2])])};
-  const double eps = 1e-5 * (R.diameter + S.diameter);
-  bool anyFront = false, anyAbove = false;
-  for (int k = 0; k < 3; ++k) {
-    anyFront |= ns.dot(rec[k] - src[0]) > eps;
-    anyAbove |= nr.dot(src[k] - rec[0]) > eps;
-  }
-  if (!anyFront || !anyAbove) return -1.0;
+  const V3d& nr = fp.nr;
+  const V3d& ns = fp.ns;
+  const V3d* src = fp.src;
+  const V3d* rec = fp.rec;
+  const double eps = fp.eps;
   const V3d c = d3(R.centroid);
   const V3d points[4] = {c, rec[0] + 0.01 * (c - rec[0]), rec[1] + 0.01 * (c - rec[1]), rec[2] + 0.01 * (c - rec[2])};
   double best = 0.0;

@@ -39,13 +39,7 @@ Scene furnace(RadiosityDisplay display) {
   s.camera = build::camera({0.5f, 0.5f, 0.1f}, {0.5f, 0.5f, 1.0f}, 8, 8, 60.0f);
   Material m = build::lambert(Spectrum::constant(0.5f), "wall");
   m.emission = Spectrum::constant(1.0f);
-  const int w = build::addMaterial(s, m);
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, 0, 1), V(1, 0, 0), w, "bottom"));
-  s.shapes.push_back(build::quad(V(0, 1, 0), V(1, 0, 0), V(0, 0, 1), w, "top"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), w, "back"));
-  s.shapes.push_back(build::quad(V(0, 0, 1), V(0, 1, 0), V(1, 0, 0), w, "front"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, 1, 0), V(0, 0, 1), w, "left"));
-  s.shapes.push_back(build::quad(V(1, 0, 0), V(0, 0, 1), V(0, 1, 0), w, "right"));
+  build::addInwardCube(s, build::addMaterial(s, m));
   s.render.algorithm = GlobalAlgorithm::Radiosity;
   s.render.radiosity.maxEdge = 0.5f;
   s.render.radiosity.threshold = 1e-6f;

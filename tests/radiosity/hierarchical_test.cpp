@@ -15,14 +15,7 @@ namespace {
 
 using V = Vec3;
 
-void addCube(Scene& s, int m) {
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, 0, 1), V(1, 0, 0), m, "bottom"));
-  s.shapes.push_back(build::quad(V(0, 1, 0), V(1, 0, 0), V(0, 0, 1), m, "top"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), m, "back"));
-  s.shapes.push_back(build::quad(V(0, 0, 1), V(0, 1, 0), V(1, 0, 0), m, "front"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, 1, 0), V(0, 0, 1), m, "left"));
-  s.shapes.push_back(build::quad(V(1, 0, 0), V(0, 0, 1), V(0, 1, 0), m, "right"));
-}
+void addCube(Scene& s, int m) { build::addInwardCube(s, m); }
 
 void hierarchical(Scene& s, float finest, int levels, float eps, double threshold) {
   s.render.radiosity.solver = RadiositySolver::Hierarchical;

@@ -16,16 +16,7 @@ namespace {
 
 using V = Vec3;
 
-// Six quads facing into the unit cube, of material m (or per face).
-void addCube(Scene& s, int m, float size = 1.0f) {
-  const float a = size;
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, 0, a), V(a, 0, 0), m, "bottom"));
-  s.shapes.push_back(build::quad(V(0, a, 0), V(a, 0, 0), V(0, 0, a), m, "top"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(a, 0, 0), V(0, a, 0), m, "back"));
-  s.shapes.push_back(build::quad(V(0, 0, a), V(0, a, 0), V(a, 0, 0), m, "front"));
-  s.shapes.push_back(build::quad(V(0, 0, 0), V(0, a, 0), V(0, 0, a), m, "left"));
-  s.shapes.push_back(build::quad(V(a, 0, 0), V(0, 0, a), V(0, a, 0), m, "right"));
-}
+void addCube(Scene& s, int m) { build::addInwardCube(s, m); }
 
 SolveOptions options(RadiositySolver solver, double threshold) {
   SolveOptions o;

@@ -181,6 +181,17 @@ inline Shape box(Vec3 lo, Vec3 hi, int material, std::string name = "box") {
   return prism({{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}}, lo.z, hi.z, material, std::move(name));
 }
 
+// Six quads facing into the cube [0, a]³ (bottom, top, back, front, left, right), of material m:
+// the radiosity tests' furnaces and boxes.
+inline void addInwardCube(Scene& s, int m, float a = 1.0f) {
+  s.shapes.push_back(quad({0, 0, 0}, {0, 0, a}, {a, 0, 0}, m, "bottom"));
+  s.shapes.push_back(quad({0, a, 0}, {a, 0, 0}, {0, 0, a}, m, "top"));
+  s.shapes.push_back(quad({0, 0, 0}, {a, 0, 0}, {0, a, 0}, m, "back"));
+  s.shapes.push_back(quad({0, 0, a}, {0, a, 0}, {a, 0, 0}, m, "front"));
+  s.shapes.push_back(quad({0, 0, 0}, {0, a, 0}, {0, 0, a}, m, "left"));
+  s.shapes.push_back(quad({a, 0, 0}, {0, 0, a}, {0, a, 0}, m, "right"));
+}
+
 // Adds a material and returns its index.
 inline int addMaterial(Scene& s, Material m) {
   s.materials.push_back(std::move(m));
