@@ -13,6 +13,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "spectral/core/elapsed.h"
+
 namespace spectral::compare {
 
 std::string findOnPath(const std::string& program) {
@@ -118,7 +120,7 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   char buf[4096];
   bool open = true;
   while (open) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double elapsed = secondsSince(t0);
     const double left = timeoutSeconds - elapsed;
     if (left <= 0) {
       r.timedOut = true;
@@ -141,7 +143,7 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = secondsSince(t0);
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   return r;

@@ -16,6 +16,7 @@
 #include "pov_translate.h"
 #include "process.h"
 #include "text_files.h"
+#include "spectral/core/elapsed.h"
 #include "spectral/raster/render_frame.h"
 #include "spectral/render/path_pixel_error.h"
 #include "spectral/render/renderer.h"
@@ -44,7 +45,19 @@ struct ReferenceRender {
   RenderInfo info;
   FidelityTable fidelity;
   std::string sceneFile, name, fidelityOf;
+  double relativeError = -1;  // our path tracer's: the image mean of its relative standard error
 };
+
+// What is compared and shown for a compare block's "block" > 1: both images as the means of
+// block × block pixels, and each side's settings saying so.
+void compareInBlocks(int block, RgbImage& a, RgbImage& b, RenderInfo& ia, RenderInfo& ib) {
+  if (block <= 1) return;
+  a = blockMean(a, block);
+  b = blockMean(b, block);
+  const std::string as = fmt::format("means of {0}×{0} pixel blocks", block);
+  ia.settings.push_back({"compared as", as});
+  ib.settings.push_back({"compared as", as});
+}
 
 // The external program's run, checked: a time-out, a failure or a missing image is an error
 // naming the scene (`image` is the file it must have written).
@@ -167,7 +180,7 @@ OwnRender renderOwn(const Scene& traced, const RenderOptions& ro, const fs::path
   Renderer renderer(traced, ro);
   OwnRender o;
   o.film = std::make_shared<const Film>(renderer.render());
-  o.ref.info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.ref.info.seconds = secondsSince(t0);
   o.threads = renderer.stats().threads;
   o.ref.image = workingSpaceImage(*o.film, colorSpace);
   o.ref.image.source = file.string();
@@ -215,6 +228,7 @@ ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, co
   OwnRender own = renderOwn(traced, ro, work / "path_reference.exr", scene.render.colorSpace, "ours, path traced (the reference)");
   const PixelErrorFilm errors(*own.film);
   ReferenceRender r = std::move(own.ref);
+  r.relativeError = errors.meanRelativeError();
   r.info.settings = {{"algorithm", "path (NEE + MIS, Russian roulette; unbiased)"},
                      {"wavelengths", std::to_string(ro.wavelengths)},
                      {"samples per pixel", std::to_string(ro.spp)},
@@ -222,7 +236,7 @@ ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, co
                      {"seed", std::to_string(ro.seed)},
                      {"threads", std::to_string(own.threads)},
                      {"standard error", fmt::format("{:.2f} % of the luminance, image mean (per pixel, before any block means)",
-                                                    100.0 * errors.meanRelativeError())}};
+                                                    100.0 * r.relativeError)}};
   r.fidelity.add("light transport", Fidelity::Exact,
                  "the same scene file, the same Lambertian reflectances, sources and physical units (FORMAT.md)");
   r.fidelity.add("spectra", Fidelity::Exact, "the path tracer's wavelengths against radiosity's 32 bins over 360–830 nm");
@@ -239,7 +253,7 @@ ReferenceRender renderPathReference(const Scene& scene, const fs::path& work, co
 SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOptions& opt) {
   const auto loadStart = std::chrono::steady_clock::now();
   const Scene scene = loadScene(scenePath.string());
-  const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
+  const double loadSeconds = secondsSince(loadStart);
   const spectral::ComparisonSettings cb = scene.comparison.value_or(spectral::ComparisonSettings{});
   const spectral::ComparisonReference reference = opt.reference.value_or(cb.reference);
   // A missing reference program fails now, before anything is rendered or written; relative to
@@ -282,7 +296,7 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
     radiosityFrame.emplace(spectral::radiosity::renderRadiosityFrame(scene, ro));
   const RenderedFrame frame = radiosityFrame ? std::move(radiosityFrame->frame) : renderFrame(scene, ro);
   const double oursSeconds =
-      loadSeconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
+      loadSeconds + secondsSince(renderStart);
   RgbImage ours = workingSpaceImage(frame.film, scene.render.colorSpace);
   ours.source = (work / "ours.exr").string();
   writeRgbImage(ours.source, ours);
@@ -344,31 +358,20 @@ SceneCompareResult compareScene(const fs::path& scenePath, const SceneCompareOpt
     pp.fidelityOf = path.fidelityOf;
     pp.referenceName = path.name;
     pp.notes.push_back(fmt::format("The second comparison of this radiosity scene: against our own path tracer, whose "
-                                   "standard error is {}. The comparison against POV-Ray: {}.html.",
-                                   path.info.settings.back().second, stem));
+                                   "standard error is {:.2f} % of the luminance, image mean (per pixel, before any block "
+                                   "means). The comparison against POV-Ray: {}.html.",
+                                   100.0 * path.relativeError, stem));
     if (!ps.reason.empty()) pp.notes.push_back("Limits: " + ps.reason);
     page.notes.push_back(fmt::format("The same render against our path-traced reference: {}.path.html.", stem));
     RgbImage a = ours, b = std::move(path.image);
-    if (ps.block > 1) {
-      a = blockMean(a, ps.block);
-      b = blockMean(b, ps.block);
-      pp.test.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", ps.block)});
-      pp.reference.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", ps.block)});
-    }
+    compareInBlocks(ps.block, a, b, pp.test, pp.reference);
     Agreement limits = agreementOf(ps);
     r.pathReport = writeSceneReport(opt.outDir, stem + ".path", pp, a, b, cmp, limits);
     r.pathReport->row.name = pp.title;
     r.secondsPathReference = path.info.seconds;
   }
 
-  if (block > 1) {
-    // Both images as means of block × block pixels (the compare block's "block"): what is
-    // compared and shown.
-    ours = blockMean(ours, block);
-    reference_ = blockMean(reference_, block);
-    page.test.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
-    page.reference.settings.push_back({"compared as", fmt::format("means of {0}×{0} pixel blocks", block)});
-  }
+  compareInBlocks(block, ours, reference_, page.test, page.reference);
   r.report = writeSceneReport(opt.outDir, stem, page, ours, reference_, cmp, agreement);
   r.povFile = ref.sceneFile;
   r.referenceName = ref.name;

@@ -7,6 +7,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "spectral/core/elapsed.h"
+
 namespace spectral {
 
 std::vector<int> tilesOfRank(const TilePlan& plan, int rank, int ranks) {
@@ -69,7 +71,7 @@ RenderedFrame renderFrameShared(const Scene& scene, const RenderOptions& options
     }
   if (film.options().moments) frame.errors = std::make_shared<PixelErrorFilm>(film);
   frame.film = std::move(film);
-  frame.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  frame.stats.seconds = secondsSince(start);
   frame.stats.threads = renderer.stats().threads;
   frame.stats.rays = renderer.stats().rays;  // rank 0's own
   frame.stats.bytesGathered = all.values.size() * sizeof(double);

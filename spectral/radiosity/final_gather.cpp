@@ -21,18 +21,22 @@ struct GatherData {
   std::vector<float> area;                         // per triangle
   std::vector<BinSpectrum> rho;                    // per triangle
   std::vector<std::array<BinSpectrum, 2>> Le;      // per triangle and side: emitted radiance
-  const std::vector<BinSpectrum>* front = nullptr;  // per vertex (display radiance)
-  const std::vector<BinSpectrum>* back = nullptr;
   struct Emitter {
     int triangle = 0, side = 0;
+    double probability = 0.0;  // of being chosen: its share of the emitted power
   };
   std::vector<Emitter> emitters;
   std::vector<double> emitterCdf;  // by power, last = 1
-  std::vector<double> emitterPdf;  // per emitter side: its probability over its area (per unit area)
   std::vector<int> emitterOf;      // per triangle and side (2·t + side): its emitter, or −1
   int rays = 16;
   std::unique_ptr<PointLights> lights;
-  DisplaySolution display;  // owns the vertex radiances `front`/`back` point at
+  DisplaySolution display;  // the drawn triangles' vertices and their radiances
+  // The solid-angle density at which emitter k is sampled from x towards a point at distance r
+  // seen under cos θ_y: (probability / area)·r²/cos θ_y.
+  double emitterPdf(size_t k, double r2, double cosY) const {
+    const Emitter& e = emitters[k];
+    return e.probability / area[static_cast<size_t>(e.triangle)] * r2 / cosY;
+  }
 };
 
 template <int N>
@@ -62,10 +66,12 @@ class GatherIntegrator : public Integrator<N> {
       if (!d_->emitters.empty()) {
         const float u = sampler.get1D();
         const auto [u1, u2] = sampler.get2D();
-        const size_t k = static_cast<size_t>(std::lower_bound(d_->emitterCdf.begin(), d_->emitterCdf.end(), static_cast<double>(u)) -
-                                             d_->emitterCdf.begin());
-        const auto& e = d_->emitters[std::min(k, d_->emitters.size() - 1)];
-        const double pk = d_->emitterCdf[std::min(k, d_->emitters.size() - 1)] - (k == 0 ? 0.0 : d_->emitterCdf[k - 1]);
+        const size_t k = std::min(
+            static_cast<size_t>(std::lower_bound(d_->emitterCdf.begin(), d_->emitterCdf.end(), static_cast<double>(u)) -
+                                d_->emitterCdf.begin()),
+            d_->emitters.size() - 1);
+        const auto& e = d_->emitters[k];
+        const double pk = e.probability;
         const auto et = static_cast<size_t>(e.triangle);
         const auto& tri = d_->mesh.shapes[0].triangles[et];
         const Imath::V3f& a = d_->mesh.shapes[0].positions[static_cast<size_t>(tri[0])];
@@ -88,7 +94,7 @@ class GatherIntegrator : public Integrator<N> {
             ++counters.shadow;
             if (!d_->geometry->occluded(s)) {
               // Power heuristic against the cosine-weighted gather ray that could have found y.
-              const double pl = d_->emitterPdf[std::min(k, d_->emitters.size() - 1)] * r2 / cy, pc = cx / std::numbers::pi;
+              const double pl = d_->emitterPdf(k, r2, cy), pc = cx / std::numbers::pi;
               const double wl = pl * pl / (pl * pl + pc * pc);
               const float g = static_cast<float>(cx * cy / r2 * d_->area[et] / pk * wl);
               for (int i = 0; i < N; ++i)
@@ -113,7 +119,7 @@ class GatherIntegrator : public Integrator<N> {
       if (ek >= 0) {
         const float cy = std::fabs(g.dir.dot(d_->normal[ty])), cx = g.dir.dot(n);
         if (cy > 0.0f && cx > 0.0f) {
-          const double pl = d_->emitterPdf[static_cast<size_t>(ek)] * static_cast<double>(hy.t) * hy.t / cy,
+          const double pl = d_->emitterPdf(static_cast<size_t>(ek), static_cast<double>(hy.t) * hy.t, cy),
                        pc = cx / std::numbers::pi;
           const float wc = static_cast<float>(pc * pc / (pl * pl + pc * pc));
           for (int i = 0; i < N; ++i)
@@ -122,7 +128,7 @@ class GatherIntegrator : public Integrator<N> {
         }
       }
       const auto& tri = d_->mesh.shapes[0].triangles[ty];
-      const std::vector<BinSpectrum>& vr = fy ? *d_->front : *d_->back;
+      const std::vector<BinSpectrum>& vr = fy ? d_->display.front : d_->display.back;
       const float wy = 1.0f - hy.u - hy.v;
       for (int i = 0; i < N; ++i) {
         const auto bb = static_cast<size_t>(bin[static_cast<size_t>(i)]);
@@ -174,21 +180,19 @@ std::shared_ptr<const IntegratorSource> finalGather(const Scene& scene, const El
   auto d = std::make_shared<GatherData>();
   d->lights = std::make_unique<PointLights>(scene);
   d->display = display;
-  d->front = &d->display.front;
-  d->back = &d->display.back;
   d->rays = std::max(1, gatherRays);
+  if (display.elementOf.size() != display.triangles.size() || display.triangles.empty())
+    throw std::invalid_argument("radiosity: the final gather needs the drawn elements of a solve (none given)");
   Shape s;
   s.type = s.sourceType = ShapeType::Mesh;
   s.name = "radiosity elements";
   s.material = 0;
-  for (const auto& p : d->display.vertices) s.positions.push_back(p);
-  // The drawn triangles are the elements of a shape, in order (displaySolution).
+  s.positions.assign(display.vertices.begin(), display.vertices.end());
+  s.triangles = display.triangles;
   std::vector<double> power;
-  for (size_t e = 0; e < mesh.elements.size(); ++e) {
+  for (size_t t = 0; t < display.triangles.size(); ++t) {
+    const auto e = static_cast<size_t>(display.elementOf[t]);
     const Element& el = mesh.elements[e];
-    if (el.shape < 0) continue;
-    const int t = static_cast<int>(s.triangles.size());
-    s.triangles.push_back(el.v);
     d->normal.push_back(el.normal);
     d->area.push_back(el.area);
     d->rho.push_back(mesh.rho[e]);
@@ -198,22 +202,21 @@ std::shared_ptr<const IntegratorSource> finalGather(const Scene& scene, const El
         le[side][static_cast<size_t>(b)] = mesh.emit[e][side][static_cast<size_t>(b)] / static_cast<float>(std::numbers::pi);
       const double p = binIntegral(le[side]) * el.area;
       if (p > 0.0) {
-        d->emitters.push_back({t, static_cast<int>(side)});
+        d->emitters.push_back({static_cast<int>(t), static_cast<int>(side)});
         power.push_back(p);
       }
     }
     d->Le.push_back(le);
   }
-  if (s.triangles.empty()) throw std::invalid_argument("radiosity: the final gather has no elements to draw");
   double total = 0.0;
   for (double p : power) d->emitterCdf.push_back(total += p);
+  for (double& c : d->emitterCdf) c /= total;
   d->emitterOf.assign(2 * s.triangles.size(), -1);
   for (size_t k = 0; k < d->emitters.size(); ++k) {
-    const auto& e = d->emitters[k];
+    auto& e = d->emitters[k];
+    e.probability = power[k] / total;
     d->emitterOf[2 * static_cast<size_t>(e.triangle) + static_cast<size_t>(e.side)] = static_cast<int>(k);
-    d->emitterPdf.push_back(power[k] / total / d->area[static_cast<size_t>(e.triangle)]);
   }
-  for (double& c : d->emitterCdf) c /= total;
   d->mesh.shapes.push_back(std::move(s));
   d->mesh.materials.emplace_back();
   d->geometry = std::make_unique<EmbreeScene>(d->mesh);

@@ -24,9 +24,9 @@
 namespace spectral::radiosity {
 
 // The integrators of the gather for the solved `mesh` of `scene`, drawn as `display` (its
-// vertices, triangles and vertex radiances: displaySolution of the same mesh and its solution).
-// The scene must outlive them (its lights are read). Throws std::invalid_argument when the mesh
-// has nothing to draw.
+// vertices, triangles with their elements, and vertex radiances: displaySolution of the same mesh
+// and its solution). The scene must outlive them (its lights are read). Throws
+// std::invalid_argument when there is nothing to draw or `display` has no elementOf.
 std::shared_ptr<const IntegratorSource> finalGather(const Scene& scene, const ElementMesh& mesh, const DisplaySolution& display,
                                                     int gatherRays);
 

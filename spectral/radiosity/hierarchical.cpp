@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "polygon_clip.h"
+#include "spectral/core/elapsed.h"
 #include "spectral/models/polygon_form_factor.h"
 #include "visibility.h"
 
@@ -20,7 +21,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Imath::V3d;
 using Imath::V3f;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 V3d d3(const V3f& v) { return {v.x, v.y, v.z}; }
 
 // The quadtrees: every node an element of `nodes` (roots first), children at the edge midpoints.
@@ -28,7 +28,6 @@ class Tree {
  public:
   Tree(const ElementMesh& roots, float finest) : nodes(roots), finest_(finest) {
     child.assign(roots.elements.size(), {-1, -1, -1, -1});
-    parent.assign(roots.elements.size(), -1);
   }
   bool leaf(size_t n) const { return child[n][0] < 0; }
   // The finest elements are those of the uniform mesh at h (elements.h): a quad's cells of edge
@@ -59,13 +58,11 @@ class Tree {
       nodes.rho.push_back(rho);
       nodes.emit.push_back(emit);
       child.push_back({-1, -1, -1, -1});
-      parent.push_back(static_cast<int>(n));
     }
   }
 
   ElementMesh nodes;
   std::vector<std::array<int, 4>> child;
-  std::vector<int> parent;
 
  private:
   int midpoint(int a, int b) {
@@ -136,7 +133,7 @@ class Solver {
     }
     st.links = links_.size();
     st.formFactors = cache_.size();
-    st.seconds = since(start);
+    st.seconds = secondsSince(start);
     return leaves();
   }
 
@@ -254,7 +251,7 @@ class Solver {
     for (size_t i : missing) cache_.emplace(key(links_[i]), links_[i].F);
     // Links that carry nothing (occluded, or seen by no receiving point) are dropped.
     links_.erase(std::remove_if(links_.begin(), links_.end(), [](const Link& l) { return !(l.F > 0.0f); }), links_.end());
-    sol_.stats.formFactorSeconds += since(t0);
+    sol_.stats.formFactorSeconds += secondsSince(t0);
   }
 
   // Push G down, B = E + ρ·G at the leaves, pull B up; also the leaves' absorbed power.

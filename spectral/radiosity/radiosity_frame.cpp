@@ -51,25 +51,17 @@ RadiosityFrame renderRadiosityFrame(const Scene& scene, const RenderOptions& opt
     if (gather) gatherer = finalGather(scene, s.mesh, solution, scene.render.radiosity.gatherRays);
     solved = true;
   }
-  FrameStats st;
   if (gatherer) {
     // The ray tracer's camera, pixel samples and film; the gather's illumination.
     RenderOptions o = options;
     o.integrators = gatherer;
     Renderer r(scene, o);
-    Film film = r.render();
-    st.seconds = r.stats().seconds;
-    st.threads = r.stats().threads;
-    st.rays = r.stats().rays;
-    return RadiosityFrame{RenderedFrame{std::move(film), st}, std::move(solution), solved};
+    RenderedFrame frame = finishedFrame(r, r.render());
+    return RadiosityFrame{std::move(frame), std::move(solution), solved};
   }
   RasterRenderer r(scene, options, vertexRadiance(solution));
-  Film film = r.render();
-  st.seconds = r.stats().seconds;
-  st.threads = r.stats().threads;
-  st.rays = r.stats().rays;
-  st.raster = r.stats().raster;
-  return RadiosityFrame{RenderedFrame{std::move(film), st}, std::move(solution), solved};
+  RenderedFrame frame = finishedFrame(r, r.render());
+  return RadiosityFrame{std::move(frame), std::move(solution), solved};
 }
 
 }  // namespace spectral::radiosity

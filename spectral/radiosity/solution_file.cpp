@@ -56,21 +56,6 @@ DisplaySolution displaySolution(const Scene& scene, const ElementMesh& mesh, con
   d.residual = sol.stats.residual;
   d.seconds = sol.stats.seconds;
   d.formFactorSeconds = sol.stats.formFactorSeconds;
-  std::vector<double> area(mesh.positions.size(), 0.0);
-  std::vector<std::array<double, kBins>> f(mesh.positions.size()), b(mesh.positions.size());
-  for (size_t e = 0; e < mesh.elements.size(); ++e) {
-    const Element& el = mesh.elements[e];
-    if (el.shape < 0) continue;  // an area light's own element is not drawn
-    d.triangles.push_back(el.v);
-    for (int v : el.v) {
-      const auto vi = static_cast<size_t>(v);
-      area[vi] += el.area;
-      for (int k = 0; k < kBins; ++k) {
-        f[vi][static_cast<size_t>(k)] += el.area * sol.displayed(2 * e, k);
-        b[vi][static_cast<size_t>(k)] += el.area * sol.displayed(2 * e + 1, k);
-      }
-    }
-  }
   // An emitter lying in another surface's plane (the measured Cornell box's light lies in its
   // ceiling's plane) ties with it in the raster path's depth test, and the two z-fight. The
   // drawn vertices of emitting elements are moved off the plane, along the side they emit from,
@@ -79,9 +64,21 @@ DisplaySolution displaySolution(const Scene& scene, const ElementMesh& mesh, con
   for (const auto& p : mesh.positions) bounds.extendBy(p);
   const float shift = bounds.isEmpty() ? 0.0f : 1e-5f * (bounds.max - bounds.min).length();
   std::vector<Imath::V3f> offset(mesh.positions.size(), Imath::V3f(0.0f));
+  std::vector<double> area(mesh.positions.size(), 0.0);
+  std::vector<std::array<double, kBins>> f(mesh.positions.size()), b(mesh.positions.size());
   for (size_t e = 0; e < mesh.elements.size(); ++e) {
     const Element& el = mesh.elements[e];
-    if (el.shape < 0) continue;
+    if (el.shape < 0) continue;  // an area light's own element is not drawn
+    d.triangles.push_back(el.v);
+    d.elementOf.push_back(static_cast<int>(e));
+    for (int v : el.v) {
+      const auto vi = static_cast<size_t>(v);
+      area[vi] += el.area;
+      for (int k = 0; k < kBins; ++k) {
+        f[vi][static_cast<size_t>(k)] += el.area * sol.displayed(2 * e, k);
+        b[vi][static_cast<size_t>(k)] += el.area * sol.displayed(2 * e + 1, k);
+      }
+    }
     for (int side = 0; side < 2; ++side) {
       const BinSpectrum& em = mesh.emit[e][static_cast<size_t>(side)];
       if (!(*std::max_element(em.begin(), em.end()) > 0.0f)) continue;

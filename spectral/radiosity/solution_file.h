@@ -26,6 +26,9 @@ struct DisplaySolution {
   std::string scene;
   std::vector<Imath::V3f> vertices;
   std::vector<std::array<int, 3>> triangles;
+  // Per triangle, the element of the solved mesh it draws (displaySolution; not in the file:
+  // empty for a solution read from one).
+  std::vector<int> elementOf;
   std::vector<BinSpectrum> front, back;  // radiance per vertex
   RadiositySettings settings;
   int elements = 0, iterations = 0;

@@ -12,13 +12,13 @@
 
 #include "hierarchical.h"
 #include "point_lights.h"
+#include "spectral/core/elapsed.h"
 #include "visibility.h"
 
 namespace spectral::radiosity {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 double power(const BinSpectrum& b, float area) { return binIntegral(b) * area; }
 
@@ -87,8 +87,8 @@ void progressive(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
     const double res = residual();
     st.history.push_back(res);
     st.residual = res;
-    if (res < 0.01 && st.secondsTo1Percent < 0.0) st.secondsTo1Percent = since(start);
-    if (res < 0.001 && st.secondsTo01Percent < 0.0) st.secondsTo01Percent = since(start);
+    if (res < 0.01 && st.secondsTo1Percent < 0.0) st.secondsTo1Percent = secondsSince(start);
+    if (res < 0.001 && st.secondsTo01Percent < 0.0) st.secondsTo01Percent = secondsSince(start);
     if (res < opt.threshold || st.iterations >= opt.maxIterations || emittedPower <= 0.0) break;
     const size_t shooter = static_cast<size_t>(std::max_element(sidePower.begin(), sidePower.end()) - sidePower.begin());
     if (!(sidePower[shooter] > 0.0)) break;
@@ -99,7 +99,7 @@ void progressive(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
     } else {
       const auto ft = Clock::now();
       formFactorColumn(mesh, i, s, vis, opt.formFactors, col);
-      st.formFactorSeconds += since(ft);
+      st.formFactorSeconds += secondsSince(ft);
       st.formFactors += sides;
       if (cachedBytes + sides * sizeof(float) <= opt.cacheBytes) {
         cache[shooter] = col;
@@ -194,7 +194,7 @@ void matrixSolve(const ElementMesh& mesh, const Visibility& vis, const SolveOpti
     for (size_t r = 0; r < n; ++r) F[r * n + c] = col[act[r]];
   }
   SolveStats& st = sol.stats;
-  st.formFactorSeconds = since(ft);
+  st.formFactorSeconds = secondsSince(ft);
   st.formFactors = n * n;
   std::vector<BinSpectrum> prev(n);
   for (size_t r = 0; r < n; ++r) sol.B[act[r]] = E[act[r]];
@@ -257,7 +257,7 @@ Solution solve(const ElementMesh& mesh, const std::vector<BinSpectrum>& firstBou
       matrixSolve(mesh, vis, opt, sol, E, emittedPower);
     }
   });
-  sol.stats.seconds = since(start);
+  sol.stats.seconds = secondsSince(start);
   for (const BinSpectrum& b : sol.B)
     for (float v : b)
       if (!std::isfinite(v) || v < 0.0f) throw std::runtime_error("radiosity: the solution has a non-finite or negative radiosity (a defect)");

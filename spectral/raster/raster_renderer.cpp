@@ -21,6 +21,7 @@
 #include "pass_sampling.h"
 #include "raster_shading.h"
 #include "scanline.h"
+#include "spectral/core/elapsed.h"
 #include "spectral/core/wavelength_counts.h"
 #include "spectral/models/transparency.h"
 #include "spectral/render/camera.h"
@@ -706,7 +707,7 @@ Film RasterRenderer::render() {
       }
     });
   });
-  stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats_.seconds = secondsSince(start);
   return film;
 }
 

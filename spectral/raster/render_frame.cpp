@@ -16,16 +16,13 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
         scene.path.empty() ? "scene" : scene.path));
   if (isRasterAlgorithm(scene.render.algorithm)) {
     RasterRenderer r(scene, options);
-    Film film = r.render();
-    FrameStats st;
-    st.seconds = r.stats().seconds;
-    st.threads = r.stats().threads;
-    st.rays = r.stats().rays;
-    st.raster = r.stats().raster;
-    return {std::move(film), st, nullptr};
+    return finishedFrame(r, r.render());
   }
   Renderer r(scene, options);
-  Film film = r.render();
+  return finishedFrame(r, r.render());
+}
+
+RenderedFrame finishedFrame(const Renderer& r, Film film) {
   FrameStats st;
   st.seconds = r.stats().seconds;
   st.threads = r.stats().threads;
@@ -35,9 +32,21 @@ RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options) {
   return {std::move(film), st, std::move(errors)};
 }
 
+RenderedFrame finishedFrame(const RasterRenderer& r, Film film) {
+  FrameStats st;
+  st.seconds = r.stats().seconds;
+  st.threads = r.stats().threads;
+  st.rays = r.stats().rays;
+  st.raster = r.stats().raster;
+  return {std::move(film), st, nullptr};
+}
+
 std::string renderPathName(const Scene& scene) {
   const GlobalAlgorithm a = scene.render.algorithm;
-  if (a == GlobalAlgorithm::Radiosity) return "radiosity (finite elements, Gouraud display on the scan-line rasteriser)";
+  if (a == GlobalAlgorithm::Radiosity)
+    return scene.render.radiosity.display == RadiosityDisplay::Gather
+               ? "radiosity (finite elements, drawn by the ray-traced final gather)"
+               : "radiosity (finite elements, Gouraud display on the scan-line rasteriser)";
   if (!isRasterAlgorithm(a)) return fmt::format("ray tracer ({})", globalAlgorithmName(a));
   return fmt::format("scan-line rasteriser ({}, {} interpolation)", globalAlgorithmName(a),
                      scene.render.raster.interpolation == RasterInterpolation::Screen ? "screen-linear" : "perspective-correct");

@@ -36,6 +36,11 @@ struct RenderedFrame {
 // Throws std::invalid_argument for a scene or options the chosen path cannot render.
 RenderedFrame renderFrame(const Scene& scene, const RenderOptions& options);
 
+// A finished render's frame: its film with the renderer's stats (and, for the ray tracer, the
+// standard errors when the film has moments). renderFrame's two paths and the radiosity display.
+RenderedFrame finishedFrame(const Renderer& r, Film film);
+RenderedFrame finishedFrame(const RasterRenderer& r, Film film);
+
 // "ray tracer (local)" or "scan-line rasteriser (gouraud, perspective interpolation)", for
 // reports and summaries.
 std::string renderPathName(const Scene& scene);

@@ -27,6 +27,7 @@
 #include "embree_scene.h"
 #include "../core/wavelength_counts.h"
 #include "integrator_factory.h"
+#include "../core/elapsed.h"
 #include "sampler.h"
 #include "spectral/scene/scene_loader.h"
 
@@ -321,7 +322,7 @@ Film Renderer::render() {
       const PixelRect w = plan.window(t);
       film.addWindow(window, w.x0, w.y0);
     });
-  stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats_.seconds = secondsSince(start);
   return film;
 }
 

@@ -8,6 +8,7 @@
 
 #include "spectral/radiosity/elements.h"
 #include "spectral/radiosity/solver.h"
+#include "tests/radiosity/furnace.h"
 #include "tests/support/scene_builder.h"
 
 namespace spectral::radiosity {
@@ -60,22 +61,12 @@ TEST(HierarchicalRadiosity, FurnaceGivesEOverOneMinusRho) {
   // coarse link (its receiver's mean form factor applied to each of its leaves, which see their
   // neighbours more than the mean) errs by its share of the power. With ε small enough every
   // link reaches the leaves and the solution is the uniform one's; the error falls with ε.
-  Scene s;
-  s.path = "furnace";
-  Material m = build::lambert(Spectrum::table({360, 830}, {0.2f, 0.9f}), "grey");
-  m.emission = Spectrum::table({360, 830}, {2.0f, 0.5f});
-  addCube(s, build::addMaterial(s, m));
-  const BinSpectrum rho = binMeans(m.kd), Le = binMeans(m.emission);
+  Scene s = test::spectralFurnace();
   double previous = 1e30;
   for (float eps : {1e-3f, 1e-4f, 1e-6f}) {
     hierarchical(s, 0.25f, 2, eps, 1e-8);
     const SolvedScene r = solveScene(s, 0);
-    double worst = 0.0;
-    for (size_t e = 0; e < r.mesh.elements.size(); ++e)
-      for (int b = 0; b < kBins; ++b) {
-        const double exact = std::numbers::pi * Le[static_cast<size_t>(b)] / (1.0 - rho[static_cast<size_t>(b)]);
-        worst = std::max(worst, std::fabs(r.solution.B[2 * e][static_cast<size_t>(b)] / exact - 1.0));
-      }
+    const double worst = test::worstFurnaceError(r.mesh, r.solution.B);
     std::printf("furnace (hierarchical, ε %g): worst relative error %.3g over %zu leaves, %llu links\n", eps, worst,
                 r.mesh.elements.size(), static_cast<unsigned long long>(r.solution.stats.links));
     EXPECT_LT(worst, previous) << "ε " << eps;

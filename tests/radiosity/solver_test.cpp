@@ -9,6 +9,7 @@
 #include "spectral/radiosity/elements.h"
 #include "spectral/radiosity/solver.h"
 #include "spectral/radiosity/visibility.h"
+#include "tests/radiosity/furnace.h"
 #include "tests/support/scene_builder.h"
 
 namespace spectral::radiosity {
@@ -49,21 +50,11 @@ void expectFiniteNonNegative(const Solution& sol) {
 
 TEST(RadiositySolver, FurnaceGivesEOverOneMinusRhoPerWavelength) {
   // ρ(λ) from 0.2 to 0.9 and L_e(λ) from 2 to 0.5 over 360–830 nm, the same on every face.
-  Scene s;
-  s.path = "furnace";
-  Material m = build::lambert(Spectrum::table({360, 830}, {0.2f, 0.9f}), "grey");
-  m.emission = Spectrum::table({360, 830}, {2.0f, 0.5f});
-  addCube(s, build::addMaterial(s, m));
+  Scene s = test::spectralFurnace();
   s.render.radiosity.maxEdge = 0.25f;
   for (RadiositySolver solver : {RadiositySolver::Progressive, RadiositySolver::GaussSeidel}) {
     const Solved r = run(s, options(solver, 1e-6));
-    const BinSpectrum rho = binMeans(m.kd), Le = binMeans(m.emission);
-    double worst = 0.0;
-    for (size_t e = 0; e < r.mesh.elements.size(); ++e)
-      for (int b = 0; b < kBins; ++b) {
-        const double exact = std::numbers::pi * Le[static_cast<size_t>(b)] / (1.0 - rho[static_cast<size_t>(b)]);
-        worst = std::max(worst, std::fabs(r.sol.B[2 * e][static_cast<size_t>(b)] / exact - 1.0));
-      }
+    const double worst = test::worstFurnaceError(r.mesh, r.sol.B);
     std::printf("furnace (%s): worst relative error %.3g over %zu elements × %d bins\n",
                 solver == RadiositySolver::Progressive ? "progressive" : "gauss-seidel", worst, r.mesh.elements.size(), kBins);
     // The issue asks 0.1 %. At ρ = 0.9 the closed cube's form-factor error (row sums within 1e-4,
