@@ -27,7 +27,7 @@ if(TARGET compare AND TARGET test_report)
   set_tests_properties(report_browser PROPERTIES TIMEOUT 600)
 endif()
 if(TARGET compare AND TARGET test_compare)
-  add_dependencies(test_compare compare)  # compare_cli_test runs the program
+  add_dependencies(test_compare compare spectral)  # compare_cli_test runs the program; compare bench runs spectral
 endif()
 if(TARGET glref AND TARGET test_opengl)
   add_dependencies(test_opengl glref compare)  # the OpenGL reference tests run glref

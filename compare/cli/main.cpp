@@ -31,12 +31,14 @@ void addImagesCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);    // cmd_run.cpp
 void addSuiteCommand(CLI::App& app);  // cmd_run.cpp
 void addTranslateCommand(CLI::App& app);  // cmd_run.cpp
+void addBenchCommand(CLI::App& app);      // cmd_bench.cpp
 
 void registerCommands(CLI::App& app) {
   addImagesCommand(app);
   addRunCommand(app);
   addSuiteCommand(app);
   addTranslateCommand(app);
+  addBenchCommand(app);
 }
 
 namespace {

@@ -164,7 +164,14 @@ PovTranslation translateToPov(const spectral::Scene& source, const PovTranslateO
 
   const int spp = opt.spp > 0 ? opt.spp : scene.render.spp;
   t.renderArgs = {fmt::format("+W{}", t.width), fmt::format("+H{}", t.height)};
-  if (spp > 1) {
+  if (opt.antialias) {
+    const PovAntialias& aa = *opt.antialias;
+    t.renderArgs.insert(t.renderArgs.end(), {fmt::format("+A{:.4f}", aa.threshold), fmt::format("+AM{}", aa.method),
+                                             fmt::format("+R{}", aa.depth), aa.jitter ? "+J1.0" : "+J0.0"});
+    t.fidelity.add("antialiasing", Fidelity::Approximate,
+                   fmt::format("POV-Ray method {}, threshold {:g}, depth {}{}: its own adaptive sampling", aa.method,
+                               aa.threshold, aa.depth, aa.jitter ? ", jittered" : ""));
+  } else if (spp > 1) {
     // Method 1 supersampling with threshold 0 samples every pixel on an R×R grid, jittered:
     // the nearest POV-Ray has to our stratified spp samples with a box filter.
     const int r = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp)))));

@@ -28,6 +28,16 @@ struct PovRadiosity {
   double minimumReuse = 0.015;  // POV-Ray's default
 };
 
+// POV-Ray's own antialiasing, given as is (compare bench sweeps it): method 1 (a fixed
+// depth×depth grid where neighbours differ by more than threshold) or 2 (adaptive, recursive to
+// depth), jittered or not. Threshold 0 supersamples every pixel.
+struct PovAntialias {
+  int method = 2;
+  double threshold = 0.3;
+  int depth = 3;
+  bool jitter = false;
+};
+
 struct PovTranslateOptions {
   std::string colorSpace;  // working space of the comparison; empty: the scene's own
   int spp = 0;             // 0: the scene's samples per pixel
@@ -35,6 +45,7 @@ struct PovTranslateOptions {
   // our PixelSampling::Grid when spp is a square.
   bool jitter = true;
   std::optional<PovRadiosity> radiosity;  // unset: no radiosity block
+  std::optional<PovAntialias> antialias;  // set: these options instead of the grid derived from spp
 };
 
 // An image the .pov reads (an image texture as linear RGB of its lifted spectra), to be

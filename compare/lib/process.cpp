@@ -149,4 +149,18 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   return r;
 }
 
+std::string toolkitProgram(const std::string& given, const std::string& name, const std::string& hint) {
+  if (!given.empty()) return resolveProgram(given);
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path beside = self.parent_path() / name;
+    if (::access(beside.c_str(), X_OK) == 0) return beside.string();
+  }
+  const std::string onPath = findOnPath(name);
+  if (onPath.empty())
+    throw std::runtime_error("the program " + name + " was found neither next to this program nor on PATH (" + hint + ")");
+  return onPath;
+}
+
 }  // namespace spectral::compare

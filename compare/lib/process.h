@@ -25,6 +25,11 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
 // it: "no such file", "not found on PATH (is it installed?)", a folder, not executable.
 std::string resolveProgram(const std::string& program);
 
+// One of this toolkit's programs (glref, spectral): `given` resolved when set, else the one built
+// next to the running program, else `name` on PATH. Throws std::runtime_error naming it, with
+// `hint` (how to build it) when it is found nowhere.
+std::string toolkitProgram(const std::string& given, const std::string& name, const std::string& hint);
+
 // The full path of `program` found on PATH, or "" when it is not there.
 std::string findOnPath(const std::string& program);
 

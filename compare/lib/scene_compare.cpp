@@ -6,7 +6,6 @@
 #include <fstream>
 #include <memory>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "block_mean.h"
 #include "film_image.h"
@@ -119,18 +118,7 @@ ReferenceRender renderPovRay(const Scene& scene, const fs::path& scenePath, cons
 
 // The glref program: the given one, else the one built next to the running program, else PATH.
 std::string glrefProgram(const std::string& given) {
-  if (!given.empty()) return resolveProgram(given);
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = self.parent_path() / "glref";
-    if (::access(beside.c_str(), X_OK) == 0) return beside.string();
-  }
-  const std::string onPath = findOnPath("glref");
-  if (onPath.empty())
-    throw std::runtime_error("the OpenGL reference program glref was found neither next to this program nor on PATH "
-                             "(build it: cmake --build build --target glref; or give --glref PROGRAM)");
-  return onPath;
+  return toolkitProgram(given, "glref", "build it: cmake --build build --target glref; or give --glref PROGRAM");
 }
 
 ReferenceRender renderOpenGL(const Scene& scene, const fs::path& scenePath, const fs::path& work, const std::string& glref,

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -19,10 +20,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "../core/wavelength_counts.h"
 #include "commands.h"
 #include "spectral/color/colorimetry.h"
+#include "spectral/core/elapsed.h"
 #include "spectral/io/atomic_write.h"
 #include "spectral/mpi/distributed_render.h"
 #include "spectral/io/color_pipeline.h"
@@ -46,6 +49,8 @@ struct RenderArgs {
   std::string pixel = "jitter";
   int spectralBins = 47;  // 10 nm bins over 360–830 nm
   bool quiet = false;
+  std::vector<int> resolution;  // W H, overriding the scene's camera.resolution
+  bool printTime = false;  // print the render alone's time on stdout (compare bench reads it)
   std::string ocio, colorSpace, display, view;
   std::string solution;  // "radiosity": draw this solution file instead of solving
 };
@@ -118,7 +123,14 @@ int runRender(const RenderArgs& a) {
   if (!a.png.empty()) outputs.add(a.png);
   if (!a.spectralExr.empty()) outputs.add(a.spectralExr);
 
-  const Scene scene = loadScene(a.scene);
+  const auto loadStart = std::chrono::steady_clock::now();
+  Scene scene = loadScene(a.scene);
+  if (!a.resolution.empty()) {
+    scene.camera.width = a.resolution[0];
+    scene.camera.height = a.resolution[1];
+    if (static_cast<long long>(a.resolution[0]) * a.resolution[1] > kMaxImagePixels)
+      throw std::invalid_argument(fmt::format("--resolution {} {}: more than {} pixels", a.resolution[0], a.resolution[1], kMaxImagePixels));
+  }
   // The path tracer's standard errors: OUT.stderr.exr beside OUT.exr unless named.
   std::string stderrExr = a.stderrExr;
   if (stderrExr.empty() && scene.render.algorithm == GlobalAlgorithm::Path)
@@ -173,6 +185,7 @@ int runRender(const RenderArgs& a) {
   std::optional<radiosity::RadiosityFrame> rad;
   if (scene.render.algorithm == GlobalAlgorithm::Radiosity) rad = radiosity::renderRadiosityFrame(scene, opt, loaded ? &*loaded : nullptr);
   const RenderedFrame frame = rad ? std::move(rad->frame) : renderFrameShared(scene, opt, group);
+  const double renderSeconds = secondsSince(loadStart);
   if (group.rank != 0) return 0;
   const Film& film = frame.film;
   if (group.distributed() && !a.quiet)
@@ -198,6 +211,9 @@ int runRender(const RenderArgs& a) {
                               "spectral/render/path_pixel_error.h)"}},
                 &outputs);
   outputs.commit();
+  // The render alone, as compare's reports count it: scene load, acceleration structure, any
+  // solve and the render; not the process's start-up, the colour pipeline or the image writes.
+  if (a.printTime) std::printf("render time: %.6f s (scene load to film)\n", renderSeconds);
   if (frame.errors && !a.quiet) {
     std::fprintf(stderr, "standard error: mean relative %.3g %% (sum of sigma_Y / sum of Y over the image)%s\n",
                  100.0 * frame.errors->meanRelativeError(),
@@ -258,6 +274,11 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"jitter", "center", "grid"}));
   cmd->add_option("--solution", args->solution, "render.algorithm \"radiosity\": draw this solution file (spectral radiosity) instead of solving");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar or summary");
+  cmd->add_option("--resolution", args->resolution, "W H: the image size instead of the scene's camera.resolution")
+      ->expected(2)
+      ->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_flag("--print-time", args->printTime,
+                "print 'render time: T s (scene load to film)' on stdout (the render alone, without start-up or image writes)");
   cmd->add_option("--ocio", args->ocio, "OpenColorIO config (default: $OCIO, else the shipped config)");
   cmd->add_option("--color-space", args->colorSpace, "working colour space of the EXR (default: the scene's)");
   cmd->add_option("--display", args->display, "OCIO display of the display image");

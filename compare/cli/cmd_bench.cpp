@@ -1,0 +1,114 @@
+// `compare bench SCENE|DIR -o DIR`: run time against error, ours and POV-Ray's, per scene
+// (compare/lib/scene_bench.h), DIR/index.html with the time ratios' geometric means.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+
+#include "compare/lib/bench_page.h"
+#include "compare/lib/scene_bench.h"
+#include "compare/lib/text_files.h"
+#include "spectral/scene/scene_loader.h"
+
+namespace spectral::compare::cli {
+
+extern int gExitCode;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BenchArgs {
+  std::string input, out = "reports/bench";
+  BenchOptions opt;
+  std::vector<int> resolution;
+};
+
+int runBench(BenchArgs& a) {
+  std::vector<fs::path> scenes;
+  if (fs::is_directory(a.input)) {
+    for (const auto& e : fs::directory_iterator(a.input))
+      if (e.is_regular_file() && e.path().extension() == ".json") scenes.push_back(e.path());
+    std::sort(scenes.begin(), scenes.end());
+    if (scenes.empty()) throw std::runtime_error(fmt::format("no *.json scene files in '{}'", a.input));
+  } else {
+    scenes.push_back(a.input);
+  }
+  if (!a.resolution.empty()) a.opt.resolution = std::make_pair(a.resolution[0], a.resolution[1]);
+  a.opt.outDir = a.out;
+  fs::create_directories(a.out);
+  std::vector<SceneBenchResult> done;
+  std::vector<std::pair<std::string, std::string>> failed;
+  const bool single = scenes.size() == 1;
+  for (const auto& s : scenes) {
+    if (!a.opt.quiet) std::printf("%s\n", s.stem().string().c_str());
+    try {
+      done.push_back(benchScene(s, a.opt));
+    } catch (const std::exception& e) {
+      if (single) throw;  // one scene: its error is the command's
+      failed.emplace_back(s.stem().string(), e.what());
+      if (!a.opt.quiet) std::printf("  error: %s\n", e.what());
+    }
+    std::fflush(stdout);
+  }
+  const std::vector<std::string> settings{
+      fmt::format("ours: {} spp; POV-Ray: method 1 grids {} and method 2 thresholds {} at depth 3; {} run(s) a point, "
+                  "the median; {} thread(s)",
+                  fmt::join(a.opt.spp, ", "), fmt::join(a.opt.povGrid, ", "), fmt::join(a.opt.povAdaptive, ", "), a.opt.repeats,
+                  a.opt.threads)};
+  writeFileAtomically(fs::path(a.out) / "index.html", benchIndexHtml(done, failed, settings));
+  if (!a.opt.quiet) {
+    for (const auto& r : done)
+      for (double t : kBenchThresholds)
+        std::printf("%-26s mean ΔE00 ≤ %-4g POV-Ray / ours: whole process %s, render alone %s\n", r.name.c_str(), t,
+                    fmt::format("{:.3g}", reachRatio(r.points, t, BenchClock::Process)).c_str(),
+                    fmt::format("{:.3g}", reachRatio(r.points, t, BenchClock::Render)).c_str());
+    std::printf("report: %s\n", (fs::path(a.out) / "index.html").string().c_str());
+  }
+  return failed.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand("bench", "Run time against error: sweep our settings and POV-Ray's on SCENE (or every scene of a folder), "
+                                          "write the curves, the CSV and the time each needs to reach mean ΔE00 ≤ 1, 0.5, 0.25");
+  cmd->add_option("input", a->input, "scene file (JSON) or folder of scene files")->required()->check(CLI::ExistingPath);
+  cmd->add_option("-o,--out", a->out, "report folder (converged renders cached in DIR/cache)")->capture_default_str();
+  cmd->add_option("--spp", a->opt.spp, "our samples per pixel, one point each")->check(CLI::Range(1, kMaxSpp))->capture_default_str();
+  cmd->add_option("--wavelengths", a->opt.wavelengths, "one of our series per count (4, 8, 16; default: the scene's)")
+      ->check(CLI::IsMember({4, 8, 16}));
+  cmd->add_option("--pov-grid", a->opt.povGrid, "POV-Ray method 1 grid sides R (R×R samples; 1: no antialiasing)")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
+  cmd->add_option("--pov-adaptive", a->opt.povAdaptive, "POV-Ray method 2 thresholds (depth 3)")
+      ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
+  cmd->add_option("--reference-spp", a->opt.referenceSpp, "samples per pixel of our converged reference")
+      ->check(CLI::Range(1, kMaxSpp))
+      ->capture_default_str();
+  cmd->add_option("--repeats", a->opt.repeats, "runs of every point (the median is kept)")->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_option("--threads", a->opt.threads, "threads of both renderers in the sweep (0: all)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
+  cmd->add_option("--resolution", a->resolution, "W H: both renderers at this size instead of the scene's")
+      ->expected(2)
+      ->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_option("--povray", a->opt.povray, "the POV-Ray program")->capture_default_str();
+  cmd->add_option("--spectral", a->opt.spectral, "our renderer (default: the spectral next to compare, else on PATH)");
+  cmd->add_option("--timeout", a->opt.timeoutSeconds, "seconds one run may take")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
+  cmd->footer("Exit status: 0 every scene benched, 1 error (a scene failed: its row says why), 2 usage.");
+  cmd->callback([a] {
+    try {
+      gExitCode = runBench(*a);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "compare: error: %s\n", e.what());
+      gExitCode = 1;
+    }
+  });
+}
+
+}  // namespace spectral::compare::cli

@@ -1,0 +1,262 @@
+#include "scene_bench.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "bench_page.h"
+#include "image_metrics.h"
+#include "pov_times.h"
+#include "pov_translate.h"
+#include "process.h"
+#include "text_files.h"
+#include "spectral/scene/scene_loader.h"
+
+namespace spectral::compare {
+namespace fs = std::filesystem;
+
+namespace {
+
+// FNV-1a, 64 bits: a stable key for the cache (not a security hash).
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", p.string()));
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double l = -1;
+  if (in) in >> l;
+  return l;
+}
+
+// The "render time: T s" line `spectral render --print-time` prints; < 0 when it is missing.
+double printedRenderTime(const std::string& output) {
+  const auto at = output.rfind("render time: ");
+  if (at == std::string::npos) return -1;
+  return std::strtod(output.c_str() + at + 13, nullptr);
+}
+
+struct Run {
+  double process = 0, render = 0;
+};
+
+// A program run `repeats` times in `work`; the medians of its times. `image` must be written.
+Run runRepeated(const std::vector<std::string>& argv, const fs::path& work, const fs::path& image, int repeats, double timeout,
+                const fs::path& scene, bool pov) {
+  std::vector<double> process, render;
+  for (int k = 0; k < repeats; ++k) {
+    std::error_code ec;
+    fs::remove(image, ec);
+    const ProcessResult pr = runProcess(argv, work.string(), timeout);
+    std::string args;
+    for (const auto& a : argv) args += " " + a;
+    if (pr.timedOut) throw std::runtime_error(fmt::format("{}: '{}' did not finish within {} s", scene.string(), args, timeout));
+    if (pr.exitCode != 0 || !fs::exists(image))
+      throw std::runtime_error(fmt::format("{}: '{}' failed (exit {}){}:\n{}", scene.string(), args, pr.exitCode,
+                                           fs::exists(image) ? "" : ", no image",
+                                           pr.output.size() > 3000 ? pr.output.substr(pr.output.size() - 3000) : pr.output));
+    process.push_back(pr.seconds);
+    if (pov) {
+      const PovTimes t = parsePovTimes(pr.output);
+      render.push_back(t.found ? t.renderSeconds() : pr.seconds);
+    } else {
+      const double t = printedRenderTime(pr.output);
+      if (t < 0) throw std::runtime_error(fmt::format("{}: '{}' printed no render time", scene.string(), args));
+      render.push_back(t);
+    }
+  }
+  return {median(process), median(render)};
+}
+
+BenchError errorOf(const RgbImage& test, const RgbImage& reference, const std::string& colorSpace) {
+  CompareOptions o;
+  o.colorSpace = colorSpace;
+  const ImageComparison c = compareImages(test, reference, o);
+  return {c.deltaE.mean, c.deltaE.p99, c.relMse};
+}
+
+// What both renderers are handed: the scene, its size, the threads.
+struct Job {
+  fs::path scene, work, cache;
+  const BenchOptions* opt = nullptr;
+  Scene loaded;
+  std::string spectral, povray, sceneText;
+};
+
+std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const std::string& out, int threads) {
+  std::vector<std::string> argv{j.spectral, "render", fs::absolute(j.scene).string(), "-o", out, "--spp", std::to_string(spp),
+                                "--wavelengths", std::to_string(wavelengths), "--threads", std::to_string(threads), "-q",
+                                "--print-time"};
+  if (j.opt->resolution)
+    argv.insert(argv.end(), {"--resolution", std::to_string(j.opt->resolution->first), std::to_string(j.opt->resolution->second)});
+  return argv;
+}
+
+// The POV-Ray scene (written once per antialiasing setting: only the command line changes) and its argv.
+std::vector<std::string> povArgv(const Job& j, const PovTranslateOptions& po, const std::string& image) {
+  const PovTranslation t = translateToPov(j.loaded, po);
+  writeFileAtomically(j.work / "scene.pov", t.sdl);
+  writePovImages(t, j.work);
+  std::vector<std::string> argv{j.povray, "-D", "-V", "+FE", "+O" + image, "+Iscene.pov"};
+  argv.insert(argv.end(), t.renderArgs.begin(), t.renderArgs.end());
+  if (j.opt->threads > 0) argv.push_back(fmt::format("+WT{}", j.opt->threads));
+  return argv;
+}
+
+// A converged render, cached under DIR/cache by the hash of everything that makes it.
+RgbImage converged(const Job& j, const std::string& what, const std::vector<std::string>& argv, const fs::path& image,
+                   const std::string& key, bool pov, std::vector<std::string>& notes) {
+  const fs::path cached = j.cache / fmt::format("{}.{}.{:016x}.exr", j.scene.stem().string(), what, fnv1a(key));
+  if (fs::exists(cached)) {
+    notes.push_back(fmt::format("{} converged render: cached ({})", what, cached.filename().string()));
+    return readRgbImage(cached.string());
+  }
+  fs::create_directories(j.cache);
+  runRepeated(argv, j.work, image, 1, j.opt->timeoutSeconds * 20, j.scene, pov);
+  RgbImage img = readRgbImage(image.string());
+  fs::copy_file(image, cached.string() + ".tmp", fs::copy_options::overwrite_existing);
+  fs::rename(cached.string() + ".tmp", cached);
+  return img;
+}
+
+}  // namespace
+
+SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) {
+  Job j;
+  j.opt = &opt;
+  j.scene = scenePath;
+  j.sceneText = fileText(scenePath);
+  j.loaded = loadScene(scenePath.string());
+  if (opt.resolution) {
+    j.loaded.camera.width = opt.resolution->first;
+    j.loaded.camera.height = opt.resolution->second;
+  }
+  const std::string stem = scenePath.stem().string();
+  j.work = fs::absolute(opt.outDir / (stem + ".bench"));
+  j.cache = fs::absolute(opt.outDir / "cache");
+  fs::create_directories(j.work);
+  j.spectral = toolkitProgram(opt.spectral, "spectral", "build it: cmake --build build --target spectral; or give --spectral PROGRAM");
+
+  SceneBenchResult r;
+  r.name = stem;
+  r.href = stem + ".bench.html";
+  r.loadBefore = loadAverage();
+  const Scene& scene = j.loaded;
+  const std::string cs = scene.render.colorSpace;
+  const GlobalAlgorithm algo = scene.render.algorithm;
+  if (algo == GlobalAlgorithm::Radiosity)
+    throw std::runtime_error(fmt::format("{}: radiosity scenes are not swept by compare bench (their elements and ε: "
+                                         "bench/radiosity_convergence.sh and bench_radiosity)", scenePath.string()));
+  const std::string size = fmt::format("{}×{}", scene.camera.width, scene.camera.height);
+  const std::string common = fmt::format("{}|{}|threads-independent", size, j.sceneText);
+
+  // Our converged reference: deterministic, evenly spaced wavelengths (N·spp of them in every
+  // pixel), stratified pixel samples, all threads.
+  std::vector<std::string> refArgv = oursArgv(j, opt.referenceSpp, opt.referenceWavelengths, "reference.exr", 0);
+  // Its own seed, so that its pixel samples are not those of a sweep point at the same count.
+  refArgv.insert(refArgv.end(), {"--sampling", "even", "--seed", "2654435769"});
+  const int maxSpp = opt.spp.empty() ? 1 : *std::max_element(opt.spp.begin(), opt.spp.end());
+  if (opt.referenceSpp < 4 * maxSpp)
+    r.notes.push_back(fmt::format("the reference has {} spp, fewer than 4× the sweep's {}: the last points' error is partly the "
+                                  "reference's own noise", opt.referenceSpp, maxSpp));
+  const RgbImage oursRef = converged(j, "ours", refArgv, j.work / "reference.exr",
+                                     fmt::format("ours|{}|{}|{}|{}", opt.referenceSpp, opt.referenceWavelengths, common, j.spectral),
+                                     false, r.notes);
+
+  std::vector<int> counts = opt.wavelengths;
+  if (counts.empty()) counts.push_back(scene.render.wavelengths);
+  for (int n : counts)
+    for (int spp : opt.spp) {
+      const std::string image = fmt::format("ours_n{}_spp{}.exr", n, spp);
+      const Run run = runRepeated(oursArgv(j, spp, n, image, opt.threads), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, false);
+      BenchPoint p;
+      p.renderer = "ours";
+      p.series = fmt::format("ours, N = {}", n);
+      p.setting = fmt::format("{} spp, N = {}", spp, n);
+      p.cost = spp;
+      p.processSeconds = run.process;
+      p.renderSeconds = run.render;
+      p.repeats = opt.repeats;
+      p.own = p.ours = errorOf(readRgbImage((j.work / image).string()), oursRef, cs);
+      r.points.push_back(p);
+      if (!opt.quiet) std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f\n", stem.c_str(), p.setting.c_str(), p.processSeconds, p.own.mean);
+    }
+
+  const bool pov = scene.comparison.value_or(ComparisonSettings{}).reference == ComparisonReference::PovRay && !isRasterAlgorithm(algo);
+  if (!pov) {
+    r.notes.push_back(fmt::format("POV-Ray not run: the scene's reference is {} (algorithm {})",
+                                  comparisonReferenceName(scene.comparison.value_or(ComparisonSettings{}).reference),
+                                  globalAlgorithmName(algo)));
+  } else {
+    j.povray = resolveProgram(opt.povray);
+    PovTranslateOptions po;
+    po.colorSpace = cs;
+    po.antialias = PovAntialias{1, 0.0, 9, true};
+    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, po, "pov_reference.exr"), j.work / "pov_reference.exr",
+                                      fmt::format("pov|{}|{}|{}", po.antialias->depth, common, j.povray), true, r.notes);
+    auto povPoint = [&](const std::string& series, const std::string& setting, double cost, const PovTranslateOptions& o,
+                        const std::string& image) {
+      const Run run = runRepeated(povArgv(j, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
+      const RgbImage img = readRgbImage((j.work / image).string());
+      BenchPoint p;
+      p.renderer = "POV-Ray";
+      p.series = series;
+      p.setting = setting;
+      p.cost = cost;
+      p.processSeconds = run.process;
+      p.renderSeconds = run.render;
+      p.repeats = opt.repeats;
+      p.own = errorOf(img, povRef, cs);
+      p.ours = errorOf(img, oursRef, cs);
+      r.points.push_back(p);
+      if (!opt.quiet)
+        std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f (against ours %.4f)\n", stem.c_str(), p.setting.c_str(), p.processSeconds,
+                    p.own.mean, p.ours.mean);
+    };
+    for (int g : opt.povGrid) {
+      PovTranslateOptions o = po;
+      o.antialias.reset();
+      o.spp = g * g;
+      o.jitter = true;
+      povPoint("POV-Ray +AM1 grid, jittered", g == 1 ? "-A (1 spp)" : fmt::format("+AM1 +A0 +R{} +J ({} spp)", g, g * g),
+               g * g, o, fmt::format("pov_grid{}.exr", g));
+    }
+    for (double t : opt.povAdaptive) {
+      PovTranslateOptions o = po;
+      o.antialias = PovAntialias{2, t, 3, false};
+      povPoint("POV-Ray +AM2 adaptive", fmt::format("+AM2 +A{:g} +R3", t), 1.0 / t, o, fmt::format("pov_adaptive{:g}.exr", t));
+    }
+  }
+  r.loadAfter = loadAverage();
+  if (scene.render.algorithm == GlobalAlgorithm::Path)
+    r.notes.push_back("POV-Ray's radiosity stays at its converged settings (compare/lib/pov_physical.h): only its antialiasing is swept");
+
+  std::vector<std::string> settings{
+      fmt::format("size {}; {} thread(s) in every swept run, both renderers", size, opt.threads),
+      fmt::format("times: the median of {} runs; the process's wall time (start-up and image write included) and the render "
+                  "alone (ours: 'render time' printed by spectral render --print-time, scene load to film; POV-Ray: its "
+                  "parse + bounding + photon + radiosity + trace times)",
+                  opt.repeats),
+      fmt::format("our converged reference: {} spp, {} wavelengths evenly spaced (sampling \"even\"), stratified pixel samples",
+                  opt.referenceSpp, opt.referenceWavelengths),
+      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid)",
+      fmt::format("machine load (1-minute average): {:.2f} before, {:.2f} after", r.loadBefore, r.loadAfter)};
+  const std::string html = benchPageHtml(r, scene.description, settings);
+  writeFilesAtomically({{opt.outDir / (stem + ".bench.csv"), benchCsv(r.points)}, {opt.outDir / r.href, html}});
+  return r;
+}
+
+}  // namespace spectral::compare

@@ -1,0 +1,146 @@
+// `compare bench`: a small sweep of ours and POV-Ray's on a 32 × 24 Phong scene, end to end —
+// the CSV's points, our error falling with the samples, the page's two plots and reach table, the
+// index, the converged renders cached; and its errors (a radiosity scene, a missing file, a folder
+// with a bad scene) named, with a non-zero exit.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/run_program.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDir = fs::path(SPECTRAL_BINARY_DIR) / "test-compare-bench" / std::to_string(::getpid());
+const std::string kCompare = std::string(SPECTRAL_BINARY_DIR) + "/bin/compare";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+const char* kScene = R"({"description": "a Phong sphere on a plane, lifted RGB spheres",
+ "camera": {"position": [0, 1.2, -5], "look_at": [0, 0.8, 0], "fov": 40, "resolution": [32, 24]},
+ "materials": {"shiny": {"model": "phong", "ka": 0.2, "kd": {"rgb": [0.8, 0.3, 0.2]}, "ks": 0.5, "m": 30},
+               "floor": {"model": "lambert", "ka": 0.2, "kd": 0.5}},
+ "lights": [{"type": "ambient", "Ea": 0.1}, {"type": "point", "position": [2, 4, -3], "I": 0.8}],
+ "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "shiny"},
+             {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}],
+ "render": {"wavelengths": 8, "spp": 16, "seed": 1}})";
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::string cur;
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (c == '"') {
+        if (quoted && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+        else quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        f.push_back(cur), cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    f.push_back(cur);
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+const std::string kSweep = " --spp 1 4 16 --pov-grid 1 2 --pov-adaptive 0.3 --repeats 1 --reference-spp 256 -q";
+
+TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
+  const fs::path scene = kDir / "lifted.json", out = kDir / "out";
+  write(scene, kScene);
+  const auto r = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() + "'" + kSweep);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto rows = csvRows(read(out / "lifted.bench.csv"));
+  ASSERT_EQ(rows.size(), 1u + 3u + 3u);  // header, ours at 1/4/16 spp, POV-Ray -A, +R2, +AM2 0.3
+  ASSERT_EQ(rows[0].size(), 13u);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 13u);
+    EXPECT_EQ(rows[i][0], i <= 3 ? "ours" : "POV-Ray");
+    EXPECT_GT(std::stod(rows[i][4]), 0.0);                    // process time
+    EXPECT_GT(std::stod(rows[i][5]), 0.0);                    // render alone
+    EXPECT_LE(std::stod(rows[i][5]), std::stod(rows[i][4]));  // … inside the process
+    EXPECT_GE(std::stod(rows[i][7]), 0.0);                    // mean ΔE00 against its own converged render
+  }
+  // Our error falls with the samples (stratified jitter and wavelengths: from 1 to 16 spp by far
+  // more than the seed's luck could undo).
+  const double e1 = std::stod(rows[1][7]), e4 = std::stod(rows[2][7]), e16 = std::stod(rows[3][7]);
+  EXPECT_GT(e1, 1.5 * e4);
+  EXPECT_GT(e4, 1.5 * e16);
+  // POV-Ray's error against ours includes the model difference and its own noise: not below its noise alone by much.
+  EXPECT_GT(std::stod(rows[4][10]), 0.5 * std::stod(rows[4][7]));
+
+  const std::string page = read(out / "lifted.bench.html");
+  size_t svgs = 0;
+  for (size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at + 1)) ++svgs;
+  EXPECT_EQ(svgs, 2u);
+  EXPECT_NE(page.find("lifted.bench.csv"), std::string::npos);
+  EXPECT_NE(page.find("Time to reach a mean ΔE00"), std::string::npos);
+  EXPECT_NE(page.find("+AM2 +A0.3 +R3"), std::string::npos);
+  EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched: only the SVG namespace
+  const std::string index = read(out / "index.html");
+  EXPECT_NE(index.find("href=\"lifted.bench.html\""), std::string::npos);
+  EXPECT_NE(index.find("Geometric means"), std::string::npos);
+  // Both converged renders are cached; a second run reads them.
+  size_t cached = 0;
+  for (const auto& e : fs::directory_iterator(out / "cache")) cached += e.path().extension() == ".exr";
+  EXPECT_EQ(cached, 2u);
+  const auto again = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() + "'" + kSweep);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(read(out / "lifted.bench.html").find("converged render: cached"), std::string::npos);
+}
+
+TEST(CompareBench, ErrorsNameTheSceneAndExitNonZero) {
+  const fs::path rad = kDir / "errors" / "rad.json", out = kDir / "errors-out";
+  write(rad, R"({"camera": {"resolution": [8, 8]},
+   "materials": {"w": {"model": "lambert", "kd": 0.5, "emission": 1}},
+   "objects": [{"type": "quad", "corner": [0, 0, 1], "edge1": [1, 0, 0], "edge2": [0, 1, 0], "material": "w"}],
+   "render": {"algorithm": "radiosity"}})");
+  const auto one = spectral::test::runProgram("'" + kCompare + "' bench '" + rad.string() + "' -o '" + out.string() + "'" + kSweep);
+  EXPECT_EQ(one.status, 1);
+  EXPECT_NE(one.err.find(rad.string() + ": radiosity scenes are not swept"), std::string::npos) << one.err;
+  EXPECT_FALSE(fs::exists(out / "rad.bench.html"));
+
+  const auto missing = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "nope.json").string() + "' -o '" + out.string() + "'");
+  EXPECT_EQ(missing.status, 2);  // usage: CLI11's existing-path check
+  EXPECT_NE(missing.err.find("nope.json"), std::string::npos);
+
+  // A folder: the bad scene's row says why, the others are benched, the exit is 1.
+  write(kDir / "errors" / "broken.json", "{\"camera\": ");
+  const auto folder = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "errors").string() + "' -o '" + out.string() + "'" + kSweep);
+  EXPECT_EQ(folder.status, 1);
+  const std::string index = read(out / "index.html");
+  EXPECT_NE(index.find("broken"), std::string::npos);
+  EXPECT_NE(index.find("radiosity scenes are not swept"), std::string::npos);
+}
+
+}  // namespace
+
+class BenchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->failed_test_count() == 0) fs::remove_all(kDir);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new BenchCleanup);
