@@ -28,6 +28,14 @@ IntegratorChoice<N> chooseIntegrator(const Scene& scene, const EmbreeScene& geom
     }
   }
   c.full = makeFullIntegrator<N>(scene, geometry, skip);
+  if (skip.reduceWavelengths) {
+    if (auto surf = surfaceReduction(scene)) {
+      auto reduced = std::make_unique<Scene>(std::move(surf->scene));
+      auto inner = makeFullIntegrator<1>(*reduced, geometry, skip);
+      c.surface = std::make_unique<ReducedIntegrator<N>>(std::move(reduced), std::move(surf->shape), std::move(inner));
+      c.flatShape = std::move(surf->flatShape);
+    }
+  }
   return c;
 }
 

@@ -3,6 +3,7 @@
 // scene_analysis.h.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "../core/wavelength_counts.h"
 #include "../scene/scene.h"
@@ -15,11 +16,15 @@ namespace spectral {
 
 // Exactly one of the two is set: `reduced` for a spectrally separable scene (shaded at one
 // wavelength, its samples L₁·S(λ)), `full` otherwise. The renderer asks which, instead of
-// guessing from the integrator's type.
+// guessing from the integrator's type. With `full`, `surface` may be set too (the per-surface
+// reduction, scene_analysis.h): a sample whose camera ray first meets a shape with
+// flatShape[shape] is shaded by it (L₁, exact colour), the others by `full`.
 template <int N>
 struct IntegratorChoice {
   std::unique_ptr<Integrator<N>> full;
   std::unique_ptr<ReducedIntegrator<N>> reduced;
+  std::unique_ptr<ReducedIntegrator<N>> surface;
+  std::vector<char> flatShape;
 
   const Integrator<N>& integrator() const {
     if (reduced) return *reduced;

@@ -145,6 +145,7 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
     }
     auto& c = integrators_->choice.emplace<IntegratorChoice<n>>(chooseIntegrator<n>(scene_, *geometry_, opt_.skip));
     if (c.reduced) shape = &c.reduced->shape();
+    if (c.surface) shape = &c.surface->shape();
   });
   if (shape) {
     const Imath::V3d xyz = CmfLookup(opt_.observer).integral(*shape);
@@ -203,6 +204,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   // A spectrally separable scene (the wavelength skip): every sample is L₁·S(λ), and the film
   // gets its exact colour L₁·∫S·cmf dλ; the spectral bins still take the sampled values.
   const ReducedIntegrator<N>* reduced = choice.reduced.get();
+  const ReducedIntegrator<N>* surface = choice.surface.get();
   const bool bins = film.options().spectralBins > 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
@@ -232,9 +234,17 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         Film::Prepared<N> prep;
-        if (reduced) {
-          const float L1 = reduced->L1(ray, w, sampler, counters);
-          if (bins) prep = film.prepare(reduced->shape().sample(w) * L1, w);  // the bins take the samples
+        // The per-surface reduction: the camera ray's first surface decides (one more closest-hit
+        // query, ~1/20 of a shaded sample's cost).
+        const ReducedIntegrator<N>* one = reduced;
+        if (surface) {
+          Hit first;
+          if (geometry_->intersect(ray, first) && first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)])
+            one = surface;
+        }
+        if (one) {
+          const float L1 = one->L1(ray, w, sampler, counters);
+          if (bins) prep = film.prepare(one->shape().sample(w) * L1, w);  // the bins take the samples
           prep.xyz = *separableXyz_ * L1;
         } else {
           prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);

@@ -117,7 +117,7 @@ class Renderer {
   // The integrator for options().wavelengths (integrator_factory.h), built once.
   struct Integrators;
   std::unique_ptr<Integrators> integrators_;
-  // A spectrally separable scene (IntegratorChoice::reduced): ∫S·cmf dλ of its emission shape S,
+  // A spectrally separable scene (IntegratorChoice::reduced, or ::surface on its flat surfaces): ∫S·cmf dλ of its emission shape S,
   // the exact colour of a sample per unit of its radiance L₁; computed once.
   std::optional<Imath::V3f> separableXyz_;
   RenderStats stats_;

@@ -10,6 +10,7 @@
 #include "../models/fog.h"
 #include "../models/local_model.h"
 #include "global_analysis.h"
+#include "global_integrators.h"  // sceneTransmits
 
 namespace spectral {
 
@@ -59,40 +60,35 @@ std::string counted(const std::map<std::string, int>& m) {
 
 }  // namespace
 
-std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::string* whyNot) {
-  auto fail = [&](std::string why) -> std::optional<SpectralReduction> {
-    if (whyNot) *whyNot = std::move(why);
-    return std::nullopt;
+namespace {
+
+// A material's reflectance-like spectra made constants; "" when they all are, else why not.
+std::string reduceMaterial(Material& m) {
+  auto flat = [](Spectrum& sp) -> bool {
+    const auto v = flatValue(sp);
+    if (!v) return false;
+    sp = Spectrum::constant(*v);
+    return true;
   };
-  SpectralReduction r{Spectrum::constant(1.0f), scene};
-  Scene& s = r.scene;
-
-  // Reflectance-like spectra must be constant.
-  for (Material& m : s.materials) {
-    auto flat = [](Spectrum& sp) -> bool {
-      const auto v = flatValue(sp);
-      if (!v) return false;
-      sp = Spectrum::constant(*v);
-      return true;
-    };
-    for (auto* tex : {&m.kaTexture, &m.kdTexture}) {
-      if (!*tex) continue;
-      if ((*tex)->kind == SurfaceTexture::Kind::Image)
-        return fail(fmt::format("material '{}' has an image texture ({})", m.name, (*tex)->path));
-      SurfaceTexture t = **tex;
-      if (!flat(t.a) || !flat(t.b))
-        return fail(fmt::format("material '{}' has a checker colour that varies with λ", m.name));
-      *tex = std::make_shared<const SurfaceTexture>(std::move(t));
-    }
-    if (!flat(m.ka)) return fail(fmt::format("material '{}' has a k_a that varies with λ ({})", m.name, m.ka.describe()));
-    if (!flat(m.kd)) return fail(fmt::format("material '{}' has a k_d that varies with λ ({})", m.name, m.kd.describe()));
-    if (!flat(m.ks)) return fail(fmt::format("material '{}' has a k_s that varies with λ ({})", m.name, m.ks.describe()));
-    if (m.hasIor && m.ior.isDispersive())
-      return fail(fmt::format("material '{}' has an index of refraction that varies with λ ({})", m.name, m.ior.describe()));
-    if (const std::string o = opticsVaryWithWavelength(m); !o.empty()) return fail(o);  // global_analysis.h
+  for (auto* tex : {&m.kaTexture, &m.kdTexture}) {
+    if (!*tex) continue;
+    if ((*tex)->kind == SurfaceTexture::Kind::Image)
+      return fmt::format("material '{}' has an image texture ({})", m.name, (*tex)->path);
+    SurfaceTexture t = **tex;
+    if (!flat(t.a) || !flat(t.b)) return fmt::format("material '{}' has a checker colour that varies with λ", m.name);
+    *tex = std::make_shared<const SurfaceTexture>(std::move(t));
   }
+  if (!flat(m.ka)) return fmt::format("material '{}' has a k_a that varies with λ ({})", m.name, m.ka.describe());
+  if (!flat(m.kd)) return fmt::format("material '{}' has a k_d that varies with λ ({})", m.name, m.kd.describe());
+  if (!flat(m.ks)) return fmt::format("material '{}' has a k_s that varies with λ ({})", m.name, m.ks.describe());
+  if (m.hasIor && m.ior.isDispersive())
+    return fmt::format("material '{}' has an index of refraction that varies with λ ({})", m.name, m.ior.describe());
+  return opticsVaryWithWavelength(m);  // global_analysis.h; "" when they do not
+}
 
-  // Emitted spectra: zero or c·S(λ) for one S.
+// Every emitted spectrum of s made its constant c, when each is zero or c·S(λ) for one S (set in
+// *shape); "" then, else why not.
+std::string reduceEmission(Scene& s, Spectrum* shape) {
   std::vector<std::pair<Spectrum*, std::string>> emitted;
   for (Light& l : s.lights) {
     emitted.emplace_back(&l.intensity, fmt::format("light '{}'", l.name));
@@ -116,15 +112,54 @@ std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::stri
       S = g;
       peakIndex = static_cast<int>(std::max_element(S.begin(), S.end(), [](float a, float b) { return std::fabs(a) < std::fabs(b); }) -
                                    S.begin());
-      r.shape = *sp;
+      *shape = *sp;
       shapeOwner = owner;
       *sp = Spectrum::constant(1.0f);
       continue;
     }
     const auto c = ratioTo(*sp, S, peakIndex);
-    if (!c) return fail(fmt::format("the spectrum of {} is not a multiple of that of {}", owner, shapeOwner));
+    if (!c) return fmt::format("the spectrum of {} is not a multiple of that of {}", owner, shapeOwner);
     *sp = Spectrum::constant(*c);
   }
+  return {};
+}
+
+}  // namespace
+
+std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::string* whyNot) {
+  auto fail = [&](std::string why) -> std::optional<SpectralReduction> {
+    if (whyNot) *whyNot = std::move(why);
+    return std::nullopt;
+  };
+  SpectralReduction r{Spectrum::constant(1.0f), scene};
+  for (Material& m : r.scene.materials)
+    if (std::string why = reduceMaterial(m); !why.empty()) return fail(std::move(why));
+  if (std::string why = reduceEmission(r.scene, &r.shape); !why.empty()) return fail(std::move(why));
+  if (whyNot) whyNot->clear();
+  return r;
+}
+
+std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string* whyNot) {
+  auto fail = [&](std::string why) -> std::optional<SurfaceReduction> {
+    if (whyNot) *whyNot = std::move(why);
+    return std::nullopt;
+  };
+  if (scene.render.algorithm != GlobalAlgorithm::Local) return fail("only the local algorithm shades a pixel from one surface");
+  if (sceneTransmits(scene)) return fail("light passes through surfaces: a pixel sees more than one");
+  SurfaceReduction r{Spectrum::constant(1.0f), scene, {}, {}};
+  if (std::string why = reduceEmission(r.scene, &r.shape); !why.empty()) return fail(std::move(why));
+  std::vector<char> flatMaterial;
+  for (Material& m : r.scene.materials) {
+    Material reduced = m;
+    const bool flat = reduceMaterial(reduced).empty();
+    if (flat) {
+      m = std::move(reduced);
+      r.flatMaterials.push_back(m.name);
+    }
+    flatMaterial.push_back(flat ? 1 : 0);
+  }
+  for (const Shape& sh : scene.shapes) r.flatShape.push_back(flatMaterial.at(static_cast<size_t>(sh.material)));
+  if (r.flatMaterials.empty()) return fail("no material's reflectances are all constant");
   if (whyNot) whyNot->clear();
   return r;
 }
@@ -194,6 +229,12 @@ SceneAnalysis analyseScene(const Scene& scene) {
     a.skips.push_back(fmt::format("wavelengths: shaded at 1 instead of {} (the scene is spectrally separable: every "
                                   "reflectance is constant, all emission is c·S(λ), S = {})",
                                   scene.render.wavelengths, a.separableShape));
+  } else if (const auto surf = surfaceReduction(scene)) {
+    a.notSeparable = why;
+    a.skips.push_back(fmt::format("wavelengths: shaded at 1 instead of {} where a camera ray meets {} (constant reflectances "
+                                  "under emission c·S(λ), S = {}: those pixels' colour is exact); the rest all {} ({})",
+                                  scene.render.wavelengths, fmt::join(surf->flatMaterials, ", "), surf->shape.describe(),
+                                  scene.render.wavelengths, why));
   } else {
     a.notSeparable = why;
     a.skips.push_back(fmt::format("wavelengths: all {} shaded ({})", scene.render.wavelengths, why));

@@ -20,6 +20,12 @@
 //    of the N-wavelength estimate, so a separable scene has no colour noise at all.
 //    Scenes with smooth but non-constant reflectances keep all N wavelengths: no approximate
 //    reduction (e.g. by a bound on total variation) is made, as it would bias the colour.
+//  - wavelengths, per surface: in a scene of the local algorithm where light passes through no
+//    surface, a pixel sample's radiance comes from the one surface its camera ray meets. When all
+//    emission is c·S(λ) (the rule above) and that surface's material has only constant
+//    reflectances, the sample is L₁·S(λ) exactly as in a separable scene, and is shaded at one
+//    wavelength with its exact colour; samples on other materials keep all N. (The colour noise
+//    of a grey floor under D65 beside a coloured object goes; surfaceReduction.)
 #pragma once
 #include <optional>
 #include <string>
@@ -57,5 +63,17 @@ struct SpectralReduction {
   Scene scene;
 };
 std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::string* whyNot = nullptr);
+
+// The per-surface reduction (see above): S(λ), the scene with every emitted spectrum replaced by
+// its constant and the materials with constant reflectances made constants, and which shapes
+// have such a material. nullopt (the reason in *whyNot) for other algorithms, transmitting
+// scenes, emission that is not c·S(λ), or no such material.
+struct SurfaceReduction {
+  Spectrum shape;
+  Scene scene;
+  std::vector<char> flatShape;             // by Scene::shapes index: 1 when its material reduces
+  std::vector<std::string> flatMaterials;  // their names
+};
+std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string* whyNot = nullptr);
 
 }  // namespace spectral

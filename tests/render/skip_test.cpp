@@ -172,3 +172,69 @@ TEST(Skip, SeparableScenesAreShadedAtOneWavelength) {
   const Result c = render(t, on, 8);
   EXPECT_EQ(c.rays.shadedWavelengths, c.rays.shadingPoints * 8);
 }
+
+namespace {
+
+// A spectral sphere on a grey floor, every light a multiple of one blackbody: not separable, but
+// the floor's samples are (scene_analysis.h, the per-surface reduction).
+Scene greyFloorScene() {
+  Scene s = build::sphereOnPlane(40, 30);
+  s.lights[0].intensity = Spectrum::blackbody(3200).scaled(2e-5f);
+  return s;
+}
+
+}  // namespace
+
+TEST(Skip, SurfaceReductionFindsTheGreySurfaces) {
+  const Scene s = greyFloorScene();
+  std::string why;
+  const auto r = surfaceReduction(s, &why);
+  ASSERT_TRUE(r) << why;
+  EXPECT_EQ(r->flatShape, (std::vector<char>{0, 1}));  // the sphere's red table, the floor's constants
+  EXPECT_EQ(r->flatMaterials, (std::vector<std::string>{"floor"}));
+  EXPECT_FALSE(analyseScene(s).separable);
+  EXPECT_NE(formatAnalysis(s, analyseScene(s)).find("where a camera ray meets floor"), std::string::npos);
+  // Not when a pixel's light comes from more than one surface, or the emission has two shapes.
+  Scene whitted = s;
+  whitted.render.algorithm = GlobalAlgorithm::Whitted;
+  EXPECT_FALSE(surfaceReduction(whitted, &why));
+  EXPECT_NE(why.find("local algorithm"), std::string::npos) << why;
+  Scene twoShapes = s;
+  twoShapes.lights[0].intensity = Spectrum::constant(0.05f);
+  EXPECT_FALSE(surfaceReduction(twoShapes, &why));
+  EXPECT_NE(why.find("not a multiple"), std::string::npos) << why;
+}
+
+TEST(Skip, SurfacesWithConstantReflectancesGetTheirExactColour) {
+  const Scene s = greyFloorScene();
+  const Imath::V3d bb = emissionToXyz(Spectrum::blackbody(3200));
+  const double bx = bb.x / (bb.x + bb.y + bb.z), by = bb.y / (bb.x + bb.y + bb.z);
+  SkipOptions on = none(), off = none();
+  on.reduceWavelengths = true;
+  const Result a = render(s, on), b = render(s, off);
+  // Floor pixels far below the sphere's silhouette and shadow see only the floor: with the
+  // reduction each has the blackbody's chromaticity (independent colorimetry code; 1e-5 is float
+  // accumulation); without it, the 16 sampled wavelengths of 2 spp miss it by far more.
+  double worstOff = 0.0;
+  for (int y = 26; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const Imath::V3d p = a.film.pixelXyz(x, y), q = b.film.pixelXyz(x, y);
+      ASSERT_GT(p.y, 0.0);
+      EXPECT_NEAR(p.x / (p.x + p.y + p.z), bx, 1e-5) << x << "," << y;
+      EXPECT_NEAR(p.y / (p.x + p.y + p.z), by, 1e-5) << x << "," << y;
+      worstOff = std::max(worstOff, std::fabs(q.x / (q.x + q.y + q.z) - bx));
+    }
+  EXPECT_GT(worstOff, 1e-3);
+  // The rest of the image is the same estimate: the sphere's pixels shade all 8 wavelengths
+  // with the same samples, so the two images agree there to rounding, and over the whole image
+  // the luminance agrees within the full render's noise (2 spp; 1 % is the bound, as above).
+  double ya = 0.0, yb = 0.0;
+  for (int y = 0; y < a.film.height(); ++y)
+    for (int x = 0; x < a.film.width(); ++x) ya += a.film.pixelXyz(x, y).y, yb += b.film.pixelXyz(x, y).y;
+  EXPECT_NEAR(ya / yb, 1.0, 0.01);
+  const Imath::V3d c = a.film.pixelXyz(20, 12), d = b.film.pixelXyz(20, 12);  // the sphere's middle
+  EXPECT_NEAR(c.y, d.y, 1e-5 * d.y);
+  EXPECT_NEAR(c.x, d.x, 1e-5 * d.x);
+  EXPECT_LT(a.rays.shadedWavelengths, b.rays.shadedWavelengths);  // the floor shaded at 1 wavelength
+  EXPECT_EQ(a.rays.shadingPoints, b.rays.shadingPoints);
+}
