@@ -41,6 +41,11 @@ int runBench(BenchArgs& a) {
   std::vector<SceneBenchResult> done;
   std::vector<std::pair<std::string, std::string>> failed;
   const bool single = scenes.size() == 1;
+  const std::vector<std::string> header{
+      fmt::format("ours: {} spp; POV-Ray: method 1 grids {} and method 2 thresholds {} at depth 3; {} run(s) a point, "
+                  "the median; {} thread(s)",
+                  fmt::join(a.opt.spp, ", "), fmt::join(a.opt.povGrid, ", "), fmt::join(a.opt.povAdaptive, ", "), a.opt.repeats,
+                  a.opt.threads)};
   for (const auto& s : scenes) {
     if (!a.opt.quiet) std::printf("%s\n", s.stem().string().c_str());
     try {
@@ -51,13 +56,12 @@ int runBench(BenchArgs& a) {
       if (!a.opt.quiet) std::printf("  error: %s\n", e.what());
     }
     std::fflush(stdout);
+    // Kept current as the scenes finish, so that a long bench can be read (or stopped) part way.
+    const int finished = static_cast<int>(done.size() + failed.size()), total = static_cast<int>(scenes.size());
+    std::vector<std::string> settings = header;
+    if (finished < total) settings.push_back(fmt::format("partial: {} of {} scenes finished", finished, total));
+    writeFileAtomically(fs::path(a.out) / "index.html", benchIndexHtml(done, failed, settings));
   }
-  const std::vector<std::string> settings{
-      fmt::format("ours: {} spp; POV-Ray: method 1 grids {} and method 2 thresholds {} at depth 3; {} run(s) a point, "
-                  "the median; {} thread(s)",
-                  fmt::join(a.opt.spp, ", "), fmt::join(a.opt.povGrid, ", "), fmt::join(a.opt.povAdaptive, ", "), a.opt.repeats,
-                  a.opt.threads)};
-  writeFileAtomically(fs::path(a.out) / "index.html", benchIndexHtml(done, failed, settings));
   if (!a.opt.quiet) {
     for (const auto& r : done)
       for (double t : kBenchThresholds)
