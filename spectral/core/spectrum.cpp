@@ -73,6 +73,10 @@ Spectrum Spectrum::blackbody(float kelvin) {
   Spectrum s;
   s.kind_ = Kind::Blackbody;
   s.temperature_ = kelvin;
+  const int n = static_cast<int>(std::lround(kLambdaRange / kPlanckStep)) + 1;
+  auto grid = std::make_shared<std::vector<float>>(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) (*grid)[static_cast<size_t>(i)] = static_cast<float>(planck(kLambdaMin + i * static_cast<double>(kPlanckStep), kelvin));
+  s.planckGrid_ = std::move(grid);
   return s;
 }
 
@@ -89,7 +93,14 @@ float Spectrum::evalUnscaled(float lambda) const {
   switch (kind_) {
     case Kind::Constant: return constant_;
     case Kind::Table: return table_->eval(lambda);
-    case Kind::Blackbody: return static_cast<float>(planck(lambda, temperature_));
+    case Kind::Blackbody: {
+      if (!(lambda >= kLambdaMin && lambda <= kLambdaMax)) return static_cast<float>(planck(lambda, temperature_));
+      const std::vector<float>& g = *planckGrid_;
+      const float x = (lambda - kLambdaMin) * (1.0f / kPlanckStep);
+      const size_t i = std::min(static_cast<size_t>(x), g.size() - 2);
+      const float t = x - static_cast<float>(i);
+      return g[i] + t * (g[i + 1] - g[i]);
+    }
     case Kind::Sigmoid: {
       const float v = poly_.eval(lambda);
       return table_ ? v * table_->eval(lambda) : v;

@@ -78,7 +78,15 @@ class Spectrum {
   float temperature_ = 0.0f;
   SigmoidPolynomial poly_;
   std::shared_ptr<const SpectrumTable> table_;  // Table kind, or the illuminant of a Sigmoid
+  // Blackbody: Planck's law at kLambdaMin + i·kPlanckStep over the visible range, evaluated
+  // between knots by linear interpolation (exact outside it). Relative error ≈ h²/8·|B''/B|:
+  // 1.1e-5 at 1000 K, 3.5e-7 at 3200 K, 6e-8 at 6500 K (5e-5 at 500 K), plus float rounding
+  // (tests/core/spectrum_test.cpp checks it), far under a half float's 5e-4; it spares a
+  // per-sample exp and pow in the renderer's hot path.
+  std::shared_ptr<const std::vector<float>> planckGrid_;
 };
+
+inline constexpr float kPlanckStep = 0.1f;  // nm
 
 // Planck's law B(λ, T) in W·sr⁻¹·m⁻²·nm⁻¹ (CODATA 2018 constants).
 double planck(double lambdaNm, double kelvin);

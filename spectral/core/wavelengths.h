@@ -1,5 +1,6 @@
 // The sampled wavelengths that travel with every radiance value.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -14,23 +15,59 @@ inline constexpr float kLambdaRange = kLambdaMax - kLambdaMin;
 
 // Importance density over the visible range: p(λ) ∝ 1/cosh²(B·(λ − 538 nm)), the form proposed by
 // Radziszewski, Boryczko and Alda (2009) for sampling where the CIE observer is sensitive, here
-// normalised over exactly [kLambdaMin, kLambdaMax].
+// normalised over exactly [kLambdaMin, kLambdaMax]. The renderer samples it through a table: its
+// inverse CDF at kKnots + 1 points, linear between them, so that a sample costs no
+// transcendental function (atanh, cosh) and its density — piecewise constant, 1/(kKnots·Δλ_k)
+// on segment k — is exactly that of the samples drawn (unbiased whatever the table's fit).
 namespace visible_pdf {
 inline constexpr double kB = 0.0072;
 inline constexpr double kCenter = 538.0;
+inline constexpr int kKnots = 1024;
 inline double tanhLo() { return std::tanh(kB * (kLambdaMin - kCenter)); }
 inline double tanhHi() { return std::tanh(kB * (kLambdaMax - kCenter)); }
-inline float pdf(float lambda) {
-  if (lambda < kLambdaMin || lambda > kLambdaMax) return 0.0f;
+// The analytic density and its inverse CDF (what the table is built from).
+inline double analyticPdf(double lambda) {
+  if (lambda < kLambdaMin || lambda > kLambdaMax) return 0.0;
   const double a = kB / (tanhHi() - tanhLo());
   const double c = std::cosh(kB * (lambda - kCenter));
-  return static_cast<float>(a / (c * c));
+  return a / (c * c);
 }
-inline float sample(float u) {
+inline double analyticSample(double u) {
   const double lo = tanhLo(), hi = tanhHi();
-  const double t = lo + (hi - lo) * static_cast<double>(u);
-  const double l = kCenter + std::atanh(t) / kB;
-  return static_cast<float>(std::fmin(std::fmax(l, kLambdaMin), kLambdaMax));
+  const double l = kCenter + std::atanh(lo + (hi - lo) * u) / kB;
+  return std::fmin(std::fmax(l, static_cast<double>(kLambdaMin)), static_cast<double>(kLambdaMax));
+}
+struct Table {
+  std::array<float, kKnots + 1> lambda{};  // the inverse CDF at u = k/kKnots
+  std::array<float, kKnots> pdf{};         // the density on [lambda[k], lambda[k+1])
+};
+inline const Table& table() {
+  static const Table t = [] {
+    Table r;
+    for (int k = 0; k <= kKnots; ++k) r.lambda[k] = static_cast<float>(analyticSample(static_cast<double>(k) / kKnots));
+    r.lambda[0] = kLambdaMin;
+    r.lambda[kKnots] = kLambdaMax;
+    for (int k = 0; k < kKnots; ++k) r.pdf[k] = 1.0f / (kKnots * (r.lambda[k + 1] - r.lambda[k]));
+    return r;
+  }();
+  return t;
+}
+// λ for u in [0, 1), and its density in *density.
+inline float sample(float u, float* density = nullptr) {
+  const Table& t = table();
+  const float x = u * kKnots;
+  const int k = std::min(static_cast<int>(x), kKnots - 1);
+  const float f = x - static_cast<float>(k);
+  if (density) *density = t.pdf[k];
+  return std::min(t.lambda[k] + f * (t.lambda[k + 1] - t.lambda[k]), kLambdaMax);
+}
+// The density of the samples at λ (the segment's).
+inline float pdf(float lambda) {
+  if (lambda < kLambdaMin || lambda > kLambdaMax) return 0.0f;
+  const Table& t = table();
+  const auto it = std::upper_bound(t.lambda.begin(), t.lambda.end(), lambda);
+  const int k = std::clamp(static_cast<int>(it - t.lambda.begin()) - 1, 0, kKnots - 1);
+  return t.pdf[k];
 }
 }  // namespace visible_pdf
 
@@ -64,8 +101,7 @@ struct SampledWavelengths {
     for (int i = 0; i < N; ++i) {
       float ui = u + static_cast<float>(i) / N;
       if (ui >= 1.0f) ui -= 1.0f;
-      w.lambda[i] = visible_pdf::sample(ui);
-      w.pdf[i] = visible_pdf::pdf(w.lambda[i]);
+      w.lambda[i] = visible_pdf::sample(ui, &w.pdf[i]);
     }
     return w;
   }

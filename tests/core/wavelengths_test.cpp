@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "spectral/core/spectrum.h"
 
 using namespace spectral;
@@ -64,4 +68,31 @@ TEST(Spectrum, SampleMatchesPointwise) {
   auto w = SampledWavelengths<16>::sampleUniform(0.7f);
   auto v = s.sample(w);
   for (int i = 0; i < 16; ++i) EXPECT_FLOAT_EQ(v[i], s(w.lambda[i]));
+}
+
+// The tabulated visible sampling: its density is that of the samples it draws (a histogram of
+// stratified draws matches it within the bins' counting error), and it stays within 3 % of the
+// analytic density it tabulates (1024 knots: the piecewise-constant fit's spread, measured 2.6 %
+// at the tails, where one segment spans several nm).
+TEST(Wavelengths, TabulatedVisibleDensityIsTheSamplesDensity) {
+  const int bins = 47, draws = 470000;
+  std::vector<double> count(bins, 0.0);
+  for (int i = 0; i < draws; ++i) {
+    const float l = visible_pdf::sample((static_cast<float>(i) + 0.5f) / draws);
+    count[std::min(bins - 1, static_cast<int>((l - kLambdaMin) / kLambdaRange * bins))] += 1.0;
+  }
+  for (int b = 0; b < bins; ++b) {
+    double expected = 0.0;  // ∫ pdf over the bin, by the table's own density
+    const int n = 2000;
+    for (int j = 0; j < n; ++j) expected += visible_pdf::pdf(kLambdaMin + (b + (j + 0.5) / n) * kLambdaRange / bins);
+    expected *= kLambdaRange / bins / n;
+    EXPECT_NEAR(count[b] / draws, expected, 2e-5 + 1e-3 * expected) << "bin " << b;
+  }
+  double worst = 0.0;
+  for (float l = kLambdaMin + 0.05f; l < kLambdaMax; l += 0.7f)
+    worst = std::max(worst, std::fabs(visible_pdf::pdf(l) / visible_pdf::analyticPdf(l) - 1.0));
+  EXPECT_LT(worst, 0.03);
+  float d = 0.0f;
+  const float l = visible_pdf::sample(0.3f, &d);
+  EXPECT_FLOAT_EQ(d, visible_pdf::pdf(l));
 }
