@@ -103,6 +103,7 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--povray", a->opt.povray, "the POV-Ray program")->capture_default_str();
   cmd->add_option("--spectral", a->opt.spectral, "our renderer (default: the spectral next to compare, else on PATH)");
   cmd->add_option("--timeout", a->opt.timeoutSeconds, "seconds one run may take")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("!--no-skip-series", a->opt.skipsSeries, "no series with every skip off (what the skips save and cost)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
   cmd->footer("Exit status: 0 every scene benched, 1 error (a scene failed: its row says why), 2 usage.");
   cmd->callback([a] {

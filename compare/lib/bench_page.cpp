@@ -44,12 +44,12 @@ std::string plotOf(const std::vector<BenchPoint>& points, BenchClock clock) {
       const size_t at = plot.series.size();
       const std::string colour = kColours[index.size() % 8];  // a series and its dashed twin share it
       plot.series.push_back({p.series, colour, false, {}});
-      if (p.renderer != "ours") plot.series.push_back({"↳ " + p.series + " against ours", colour, true, {}});
+      if (p.renderer == "POV-Ray") plot.series.push_back({"↳ " + p.series + " against ours", colour, true, {}});
       index[p.series] = at;
     }
     const size_t k = index[p.series];
     plot.series[k].points.push_back({t, p.own.mean});
-    if (p.renderer != "ours") plot.series[k + 1].points.push_back({t, p.ours.mean});
+    if (p.renderer == "POV-Ray") plot.series[k + 1].points.push_back({t, p.ours.mean});
   }
   return logLogSvg(plot);
 }
@@ -84,8 +84,23 @@ std::string benchPageHtml(const SceneBenchResult& r, const std::string& descript
                       {"mean", num(p.own.mean)},
                       {"p99", num(p.own.p99)},
                       {"relmse", num(p.own.relMse)},
-                      {"mean_ours", p.renderer == "ours" ? "=" : num(p.ours.mean)},
-                      {"p99_ours", p.renderer == "ours" ? "=" : num(p.ours.p99)}});
+                      {"mean_ours", p.renderer != "POV-Ray" ? "=" : num(p.ours.mean)},
+                      {"p99_ours", p.renderer != "POV-Ray" ? "=" : num(p.ours.p99)}});
+  // What the skips buy: each spp of our first series against the same with every skip off.
+  json skipRows = json::array();
+  for (const auto& off : r.points) {
+    if (off.renderer != kOursNoSkips) continue;
+    for (const auto& on : r.points)
+      if (on.renderer == "ours" && on.cost == off.cost && off.series.rfind(on.series, 0) == 0)
+        skipRows.push_back({{"spp", fmt::format("{:g}", on.cost)},
+                            {"on", secondsText(on.processSeconds)},
+                            {"off", secondsText(off.processSeconds)},
+                            {"render_on", secondsText(on.renderSeconds)},
+                            {"render_off", secondsText(off.renderSeconds)},
+                            {"saved", fmt::format("{:.0f} %", 100.0 * (1.0 - on.renderSeconds / off.renderSeconds))},
+                            {"mean_on", num(on.own.mean)},
+                            {"mean_off", num(off.own.mean)}});
+  }
   const json view = {{"doc_title", r.name + " · run time against error"},
                      {"title", r.name},
                      {"description", description},
@@ -94,6 +109,9 @@ std::string benchPageHtml(const SceneBenchResult& r, const std::string& descript
                      {"notes", r.notes},
                      {"reach", reach},
                      {"points", points},
+                     {"skips", r.skips},
+                     {"skip_rows", skipRows},
+                     {"has_skip_rows", !skipRows.empty()},
                      {"plot_process", plotOf(r.points, BenchClock::Process)},
                      {"plot_render", plotOf(r.points, BenchClock::Render)},
                      {"css", readTemplate("report.css")},

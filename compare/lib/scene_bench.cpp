@@ -15,6 +15,7 @@
 #include "pov_translate.h"
 #include "process.h"
 #include "text_files.h"
+#include "spectral/render/scene_analysis.h"
 #include "spectral/scene/scene_loader.h"
 
 namespace spectral::compare {
@@ -96,10 +97,11 @@ struct Job {
   std::string spectral, povray, sceneText;
 };
 
-std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const std::string& out, int threads) {
+std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const std::string& out, int threads, bool skips = true) {
   std::vector<std::string> argv{j.spectral, "render", fs::absolute(j.scene).string(), "-o", out, "--spp", std::to_string(spp),
                                 "--wavelengths", std::to_string(wavelengths), "--threads", std::to_string(threads), "-q",
                                 "--print-time"};
+  if (!skips) argv.push_back("--no-skips");
   if (j.opt->resolution)
     argv.insert(argv.end(), {"--resolution", std::to_string(j.opt->resolution->first), std::to_string(j.opt->resolution->second)});
   return argv;
@@ -178,14 +180,21 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
 
   std::vector<int> counts = opt.wavelengths;
   if (counts.empty()) counts.push_back(scene.render.wavelengths);
-  for (int n : counts)
+  // Each count's series, then the first again with every skip off: what the skips save and cost.
+  std::vector<std::pair<int, bool>> series;
+  for (int n : counts) series.emplace_back(n, true);
+  if (opt.skipsSeries) series.emplace_back(counts.front(), false);
+  const SceneAnalysis analysis = analyseScene(scene);
+  r.skips = analysis.skips;
+  for (const auto& [n, skips] : series)
     for (int spp : opt.spp) {
-      const std::string image = fmt::format("ours_n{}_spp{}.exr", n, spp);
-      const Run run = runRepeated(oursArgv(j, spp, n, image, opt.threads), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, false);
+      const std::string image = fmt::format("ours_n{}_spp{}{}.exr", n, spp, skips ? "" : "_noskips");
+      const Run run = runRepeated(oursArgv(j, spp, n, image, opt.threads, skips), j.work, j.work / image, opt.repeats,
+                                  opt.timeoutSeconds, scenePath, false);
       BenchPoint p;
-      p.renderer = "ours";
-      p.series = fmt::format("ours, N = {}", n);
-      p.setting = fmt::format("{} spp, N = {}", spp, n);
+      p.renderer = skips ? "ours" : kOursNoSkips;
+      p.series = fmt::format("ours, N = {}{}", n, skips ? "" : ", skips off");
+      p.setting = fmt::format("{} spp, N = {}{}", spp, n, skips ? "" : ", skips off");
       p.cost = spp;
       p.processSeconds = run.process;
       p.renderSeconds = run.render;

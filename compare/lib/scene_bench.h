@@ -30,6 +30,7 @@ struct BenchOptions {
   std::string povray = "povray";
   std::string spectral;  // our program; empty: the spectral next to the running program, else PATH
   double timeoutSeconds = 600;
+  bool skipsSeries = true;  // our first wavelength count again with every skip off (spectral render --no-skips)
   bool quiet = false;
 };
 
@@ -38,8 +39,12 @@ struct SceneBenchResult {
   std::string href;                // its page, relative to outDir
   std::vector<BenchPoint> points;  // ours, then POV-Ray's
   std::vector<std::string> notes;  // what was not run and why, the machine's load
+  std::vector<std::string> skips;  // what the renderer skips in this scene (spectral info's lines)
   double loadBefore = -1, loadAfter = -1;  // 1-minute load average around the scene's runs
 };
+
+// The renderer name of our series with every skip off (not one of the reach table's renderers).
+inline constexpr const char* kOursNoSkips = "ours, skips off";
 
 // The error thresholds of the reach table (mean ΔE00).
 inline const std::vector<double> kBenchThresholds{1.0, 0.5, 0.25};

@@ -50,7 +50,8 @@ struct RenderArgs {
   int spectralBins = 47;  // 10 nm bins over 360–830 nm
   bool quiet = false;
   std::vector<int> resolution;  // W H, overriding the scene's camera.resolution
-  bool printTime = false;  // print the render alone's time on stdout (compare bench reads it)
+  bool printTime = false;
+  bool noSkips = false;  // every skip of scene_analysis.h off (to measure what they save)  // print the render alone's time on stdout (compare bench reads it)
   std::string ocio, colorSpace, display, view;
   std::string solution;  // "radiosity": draw this solution file instead of solving
 };
@@ -145,6 +146,7 @@ int runRender(const RenderArgs& a) {
   if (a.sampling) opt.sampling = parseSampling(*a.sampling);
   opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : a.pixel == "grid" ? PixelSampling::Grid : PixelSampling::Jitter;
   opt.progress = !a.quiet;
+  if (a.noSkips) opt.skip = SkipOptions{false, false, false, false, false};
   opt.spectralBins = a.spectralExr.empty() ? 0 : a.spectralBins;
   if (!stderrExr.empty()) {
     if (isRasterAlgorithm(scene.render.algorithm))
@@ -277,6 +279,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--resolution", args->resolution, "W H: the image size instead of the scene's camera.resolution")
       ->expected(2)
       ->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_flag("--no-skips", args->noSkips,
+                "turn every skip off (shadow-ray culling, fog, the wavelength reductions, transmission, dispersion; spectral info lists them)");
   cmd->add_flag("--print-time", args->printTime,
                 "print 'render time: T s (scene load to film)' on stdout (the render alone, without start-up or image writes)");
   cmd->add_option("--ocio", args->ocio, "OpenColorIO config (default: $OCIO, else the shipped config)");

@@ -73,11 +73,12 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
   const auto r = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() + "'" + kSweep);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto rows = csvRows(read(out / "lifted.bench.csv"));
-  ASSERT_EQ(rows.size(), 1u + 3u + 3u);  // header, ours at 1/4/16 spp, POV-Ray -A, +R2, +AM2 0.3
+  // header, ours at 1/4/16 spp, the same with every skip off, POV-Ray -A, +R2, +AM2 0.3
+  ASSERT_EQ(rows.size(), 1u + 3u + 3u + 3u);
   ASSERT_EQ(rows[0].size(), 13u);
   for (size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), 13u);
-    EXPECT_EQ(rows[i][0], i <= 3 ? "ours" : "POV-Ray");
+    EXPECT_EQ(rows[i][0], i <= 3 ? "ours" : i <= 6 ? "ours, skips off" : "POV-Ray");
     EXPECT_GT(std::stod(rows[i][4]), 0.0);                    // process time
     EXPECT_GT(std::stod(rows[i][5]), 0.0);                    // render alone
     EXPECT_LE(std::stod(rows[i][5]), std::stod(rows[i][4]));  // … inside the process
@@ -88,8 +89,11 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
   const double e1 = std::stod(rows[1][7]), e4 = std::stod(rows[2][7]), e16 = std::stod(rows[3][7]);
   EXPECT_GT(e1, 1.5 * e4);
   EXPECT_GT(e4, 1.5 * e16);
+  // With every skip off the grey floor loses its exact colour (the per-surface wavelength
+  // reduction): at 16 spp its colour noise shows in the error.
+  EXPECT_GT(std::stod(rows[6][7]), 1.5 * e16);
   // POV-Ray's error against ours includes the model difference and its own noise: not below its noise alone by much.
-  EXPECT_GT(std::stod(rows[4][10]), 0.5 * std::stod(rows[4][7]));
+  EXPECT_GT(std::stod(rows[7][10]), 0.5 * std::stod(rows[7][7]));
 
   const std::string page = read(out / "lifted.bench.html");
   size_t svgs = 0;
@@ -98,6 +102,8 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
   EXPECT_NE(page.find("lifted.bench.csv"), std::string::npos);
   EXPECT_NE(page.find("Time to reach a mean ΔE00"), std::string::npos);
   EXPECT_NE(page.find("+AM2 +A0.3 +R3"), std::string::npos);
+  EXPECT_NE(page.find("What the skips buy"), std::string::npos);
+  EXPECT_NE(page.find("where a camera ray meets floor"), std::string::npos);  // spectral info's line
   EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched: only the SVG namespace
   const std::string index = read(out / "index.html");
   EXPECT_NE(index.find("href=\"lifted.bench.html\""), std::string::npos);
