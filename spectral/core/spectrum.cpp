@@ -11,8 +11,15 @@ float SpectrumTable::eval(float l) const {
   if (lambda.empty()) return 0.0f;
   if (l <= lambda.front()) return (zeroOutside && l < lambda.front()) ? 0.0f : value.front();
   if (l >= lambda.back()) return (zeroOutside && l > lambda.back()) ? 0.0f : value.back();
-  const auto it = std::upper_bound(lambda.begin(), lambda.end(), l);
-  const size_t i = static_cast<size_t>(it - lambda.begin());
+  size_t i;  // the knot above l
+  if (step > 0.0f) {
+    i = std::min(static_cast<size_t>((l - lambda.front()) / step) + 1, lambda.size() - 1);
+    // Rounding may land one segment off at a knot: step back or on (the value there is the same).
+    if (l < lambda[i - 1]) --i;
+    else if (l >= lambda[i] && i + 1 < lambda.size()) ++i;
+  } else {
+    i = static_cast<size_t>(std::upper_bound(lambda.begin(), lambda.end(), l) - lambda.begin());
+  }
   const float t = (l - lambda[i - 1]) / (lambda[i] - lambda[i - 1]);
   return value[i - 1] + t * (value[i] - value[i - 1]);
 }
@@ -60,10 +67,30 @@ Spectrum Spectrum::table(std::vector<float> lambda, std::vector<float> value, bo
   return table(std::move(t));
 }
 
+float SpectrumTable::evenStep(const std::vector<float>& lambda) {
+  if (lambda.size() < 3) return 0.0f;
+  const double step = (static_cast<double>(lambda.back()) - lambda.front()) / static_cast<double>(lambda.size() - 1);
+  for (size_t i = 0; i < lambda.size(); ++i)
+    if (std::fabs(lambda[i] - (lambda.front() + static_cast<double>(i) * step)) > 1e-5 * step) return 0.0f;
+  return static_cast<float>(step);
+}
+
+namespace {
+// The table, or a copy that knows its even spacing (SpectrumTable::step).
+std::shared_ptr<const SpectrumTable> withEvenStep(std::shared_ptr<const SpectrumTable> t) {
+  if (!t || t->step != 0.0f) return t;
+  const float step = SpectrumTable::evenStep(t->lambda);
+  if (step == 0.0f) return t;
+  auto even = std::make_shared<SpectrumTable>(*t);
+  even->step = step;
+  return even;
+}
+}  // namespace
+
 Spectrum Spectrum::table(std::shared_ptr<const SpectrumTable> t) {
   Spectrum s;
   s.kind_ = Kind::Table;
-  s.table_ = std::move(t);
+  s.table_ = withEvenStep(std::move(t));
   return s;
 }
 
@@ -85,7 +112,7 @@ Spectrum Spectrum::sigmoid(SigmoidPolynomial p, float scale, std::shared_ptr<con
   s.kind_ = Kind::Sigmoid;
   s.poly_ = p;
   s.scale_ = scale;
-  s.table_ = std::move(illuminant);
+  s.table_ = withEvenStep(std::move(illuminant));
   return s;
 }
 

@@ -16,7 +16,13 @@ struct SpectrumTable {
   std::vector<float> lambda;  // strictly increasing, nm
   std::vector<float> value;
   bool zeroOutside = false;
+  // > 0 when the knots are evenly spaced, lambda[i] = lambda[0] + i·step to 1e-5 of the step
+  // (the CIE tables, measured spectra at 5 or 10 nm): eval then finds the segment by division
+  // instead of a search. Set by Spectrum::table.
+  float step = 0.0f;
   float eval(float l) const;
+  // The even spacing of these knots, or 0 when they are not evenly spaced (or fewer than 3).
+  static float evenStep(const std::vector<float>& lambda);
 };
 
 // Coefficients of the sigmoid-polynomial model of Jakob & Hanika 2019:

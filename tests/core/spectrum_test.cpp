@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "spectral/core/spectrum.h"
 
@@ -31,4 +32,26 @@ TEST(Spectrum, TabulatedPlanckIsWithinItsStatedError) {
   EXPECT_FLOAT_EQ(b(300.0f), static_cast<float>(planck(300.0, 3200)));
   EXPECT_FLOAT_EQ(b(900.0f), static_cast<float>(planck(900.0, 3200)));
   EXPECT_FLOAT_EQ(b(kLambdaMax), static_cast<float>(planck(kLambdaMax, 3200)));
+}
+
+// An evenly spaced table finds its segment by division (SpectrumTable::step); the same knots
+// searched give the same values, at the knots, between them and outside.
+TEST(Spectrum, EvenTablesIndexAsTheSearchFinds) {
+  std::vector<float> lambda, value;
+  for (int i = 0; i <= 106; ++i) {
+    lambda.push_back(300.0f + 5.0f * static_cast<float>(i));
+    value.push_back(std::sin(0.1f * static_cast<float>(i)) + 2.0f);
+  }
+  const Spectrum even = Spectrum::table(lambda, value);
+  ASSERT_NE(even.tableData(), nullptr);
+  EXPECT_FLOAT_EQ(even.tableData()->step, 5.0f);
+  SpectrumTable searched;
+  searched.lambda = lambda;
+  searched.value = value;
+  ASSERT_EQ(searched.step, 0.0f);
+  for (float l = 290.0f; l <= 840.0f; l += 0.0731f) EXPECT_FLOAT_EQ(even(l), searched.eval(l)) << l;
+  for (float l : lambda) EXPECT_FLOAT_EQ(even(l), searched.eval(l)) << l;
+  // Uneven knots keep the search.
+  EXPECT_EQ(SpectrumTable::evenStep({400.0f, 500.0f, 650.0f}), 0.0f);
+  EXPECT_EQ(Spectrum::table({400.0f, 500.0f, 650.0f}, {1.0f, 2.0f, 3.0f}).tableData()->step, 0.0f);
 }
