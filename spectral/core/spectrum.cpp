@@ -13,7 +13,8 @@ float SpectrumTable::eval(float l) const {
   if (l >= lambda.back()) return (zeroOutside && l > lambda.back()) ? 0.0f : value.back();
   size_t i;  // the knot above l
   if (step > 0.0f) {
-    i = std::min(static_cast<size_t>((l - lambda.front()) / step) + 1, lambda.size() - 1);
+    const float x = (l - lambda.front()) / step, last = static_cast<float>(lambda.size() - 1);
+    i = x >= 0.0f && x < last ? static_cast<size_t>(x) + 1 : x >= last ? lambda.size() - 1 : 1;  // NaN: 1
     // Rounding may land one segment off at a knot: step back or on (the value there is the same).
     if (l < lambda[i - 1]) --i;
     else if (l >= lambda[i] && i + 1 < lambda.size()) ++i;
