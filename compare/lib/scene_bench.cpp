@@ -36,6 +36,15 @@ std::string fileText(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// A program's identity for the cache key: its path, size and modification time (a rebuilt
+// renderer makes new converged renders).
+std::string programStamp(const std::string& program) {
+  std::error_code ec;
+  const auto size = fs::file_size(program, ec);
+  const auto time = fs::last_write_time(program, ec).time_since_epoch().count();
+  return fmt::format("{}@{}@{}", program, ec ? 0 : size, ec ? 0 : static_cast<long long>(time));
+}
+
 double loadAverage() {
   std::ifstream in("/proc/loadavg");
   double l = -1;
@@ -175,7 +184,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     r.notes.push_back(fmt::format("the reference has {} spp, fewer than 4× the sweep's {}: the last points' error is partly the "
                                   "reference's own noise", opt.referenceSpp, maxSpp));
   const RgbImage oursRef = converged(j, "ours", refArgv, j.work / "reference.exr",
-                                     fmt::format("ours|{}|{}|{}|{}", opt.referenceSpp, opt.referenceWavelengths, common, j.spectral),
+                                     fmt::format("ours|{}|{}|{}|{}", opt.referenceSpp, opt.referenceWavelengths, common, programStamp(j.spectral)),
                                      false, r.notes);
 
   std::vector<int> counts = opt.wavelengths;
@@ -215,7 +224,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     po.colorSpace = cs;
     po.antialias = PovAntialias{1, 0.0, 9, true};
     const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, po, "pov_reference.exr"), j.work / "pov_reference.exr",
-                                      fmt::format("pov|{}|{}|{}", po.antialias->depth, common, j.povray), true, r.notes);
+                                      fmt::format("pov|{}|{}|{}", po.antialias->depth, common, programStamp(j.povray)), true, r.notes);
     auto povPoint = [&](const std::string& series, const std::string& setting, double cost, const PovTranslateOptions& o,
                         const std::string& image) {
       const Run run = runRepeated(povArgv(j, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);

@@ -5,7 +5,7 @@
 // converged render of its own (ours: deterministic evenly spaced wavelengths at high spp;
 // POV-Ray: method 1 at 9×9 jittered) and, for POV-Ray, also against ours, so that its noise and
 // its model difference are seen apart. Converged renders are cached in DIR/cache, keyed by a hash
-// of the scene text, the settings and the program.
+// of the scene text, the settings and the program (its path, size and modification time).
 #pragma once
 #include <filesystem>
 #include <optional>
