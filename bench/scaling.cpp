@@ -33,17 +33,23 @@ double residentBytes() {
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-void BM_Pixels(benchmark::State& state) {
-  const int k = static_cast<int>(state.range(0));
-  const Scene s = build::sphereOnPlane(80 * k, 60 * k, 1.0f, PhongModel{}, 0.0f);
-  const Renderer r(s, bench::primaryOptions(8));
+// The renderer's single-thread image loop, timed per iteration; returns ns per pixel (1 spp:
+// per camera ray) and counts the pixels as the benchmark's items.
+double timePixels(benchmark::State& state, const Renderer& r) {
   Film film = r.makeFilm();
   double seconds = 0;
   for (auto _ : state) benchmark::DoNotOptimize(bench::renderImage(r, film, seconds));
   const double pixels = static_cast<double>(film.width()) * film.height();
   state.SetItemsProcessed(state.iterations() * static_cast<long>(pixels));
-  state.counters["pixels"] = pixels;
-  state.counters["ns_per_pixel"] = 1e9 * seconds / (static_cast<double>(state.iterations()) * pixels);
+  return 1e9 * seconds / (static_cast<double>(state.iterations()) * pixels);
+}
+
+void BM_Pixels(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const Scene s = build::sphereOnPlane(80 * k, 60 * k, 1.0f, PhongModel{}, 0.0f);
+  const Renderer r(s, bench::primaryOptions(8));
+  state.counters["ns_per_pixel"] = timePixels(state, r);
+  state.counters["pixels"] = static_cast<double>(s.camera.width) * s.camera.height;
 }
 BENCHMARK(BM_Pixels)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
@@ -80,13 +86,8 @@ void BM_Triangles(benchmark::State& state) {
   const Renderer r(s, bench::primaryOptions(8));
   const double build = secondsSince(t0);
   const double grown = residentBytes() - before;
-  Film film = r.makeFilm();
-  double seconds = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(bench::renderImage(r, film, seconds));
-  const double rays = static_cast<double>(film.width()) * film.height();
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(rays));
+  state.counters["ns_per_ray"] = timePixels(state, r);
   state.counters["triangles"] = triangles;
-  state.counters["ns_per_ray"] = 1e9 * seconds / (static_cast<double>(state.iterations()) * rays);
   state.counters["build_s"] = build;
   state.counters["bytes_per_triangle"] = grown / triangles;
 }
