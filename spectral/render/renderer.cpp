@@ -234,8 +234,10 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         Film::Prepared<N> prep;
-        // The per-surface reduction: the camera ray's first surface decides (one more closest-hit
-        // query, ~1/20 of a shaded sample's cost).
+        // The per-surface reduction: the camera ray's first surface decides. The query is traced
+        // again by the integrator that shades the sample: on the other surfaces' samples it adds
+        // about a quarter of a shaded sample at N = 8 (bench_render: 54 ns a closest hit, 230 ns
+        // a shaded primary ray); handing the hit to the integrators would save it.
         const ReducedIntegrator<N>* one = reduced;
         if (surface) {
           Hit first;
