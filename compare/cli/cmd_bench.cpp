@@ -1,7 +1,6 @@
 // `compare bench SCENE|DIR -o DIR`: run time against error, ours and POV-Ray's, per scene
 // (compare/lib/scene_bench.h), DIR/index.html with the time ratios' geometric means.
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -9,6 +8,7 @@
 
 #include "compare/lib/bench_page.h"
 #include "compare/lib/scene_bench.h"
+#include "compare/lib/scene_folder.h"
 #include "compare/lib/text_files.h"
 #include "spectral/scene/scene_loader.h"
 
@@ -26,15 +26,7 @@ struct BenchArgs {
 };
 
 int runBench(BenchArgs& a) {
-  std::vector<fs::path> scenes;
-  if (fs::is_directory(a.input)) {
-    for (const auto& e : fs::directory_iterator(a.input))
-      if (e.is_regular_file() && e.path().extension() == ".json") scenes.push_back(e.path());
-    std::sort(scenes.begin(), scenes.end());
-    if (scenes.empty()) throw std::runtime_error(fmt::format("no *.json scene files in '{}'", a.input));
-  } else {
-    scenes.push_back(a.input);
-  }
+  const std::vector<fs::path> scenes = fs::is_directory(a.input) ? sceneFilesIn(a.input) : std::vector<fs::path>{a.input};
   if (!a.resolution.empty()) a.opt.resolution = std::make_pair(a.resolution[0], a.resolution[1]);
   a.opt.outDir = a.out;
   fs::create_directories(a.out);

@@ -15,6 +15,7 @@
 #include "compare/lib/gl_translate.h"
 #include "compare/lib/pov_translate.h"
 #include "compare/lib/scene_compare.h"
+#include "compare/lib/scene_folder.h"
 #include "spectral/mpi/process_group.h"
 #include "spectral/mpi/work_queue.h"
 #include "spectral/scene/scene_loader.h"
@@ -79,12 +80,7 @@ std::string suiteTitle(int finished, int total) {
 }
 
 int runSuite(const RunArgs& a) {
-  std::vector<fs::path> scenes;
-  if (!fs::is_directory(a.scene)) throw std::runtime_error(fmt::format("'{}' is not a folder of scene files", a.scene));
-  for (const auto& e : fs::directory_iterator(a.scene))
-    if (e.is_regular_file() && e.path().extension() == ".json") scenes.push_back(e.path());
-  std::sort(scenes.begin(), scenes.end());
-  if (scenes.empty()) throw std::runtime_error(fmt::format("no *.json scene files in '{}'", a.scene));
+  const std::vector<fs::path> scenes = sceneFilesIn(a.scene);
   const int n = static_cast<int>(scenes.size());
 
   // One process: the scenes in name order. Under mpirun (spectral/mpi/work_queue.h): dealt out

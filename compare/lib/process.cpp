@@ -1,5 +1,7 @@
 #include "process.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -161,6 +163,24 @@ std::string toolkitProgram(const std::string& given, const std::string& name, co
   if (onPath.empty())
     throw std::runtime_error("the program " + name + " was found neither next to this program nor on PATH (" + hint + ")");
   return onPath;
+}
+
+void checkRun(const ProcessResult& pr, const std::filesystem::path& scenePath, const std::string& who, const std::string& program,
+              const std::filesystem::path& image, double timeoutSeconds) {
+  const std::string scene = scenePath.string();
+  if (pr.timedOut) throw std::runtime_error(fmt::format("{}: {} did not finish within {} s", scene, who, timeoutSeconds));
+  if (pr.exitCode == 0 && !std::filesystem::exists(image))
+    throw std::runtime_error(fmt::format("{}: {} ({}) exited with status 0 but produced no image: expected '{}'", scene, who, program,
+                                         image.string()));
+  if (pr.exitCode != 0)
+    throw std::runtime_error(fmt::format("{}: {} failed (exit {}):\n{}", scene, who, pr.exitCode,
+                                         pr.output.size() > 4000 ? pr.output.substr(pr.output.size() - 4000) : pr.output));
+}
+
+std::string joinedArgv(const std::vector<std::string>& argv) {
+  std::string args;
+  for (const auto& a : argv) args += (args.empty() ? "" : " ") + a;
+  return args;
 }
 
 }  // namespace spectral::compare

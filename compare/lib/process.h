@@ -1,6 +1,7 @@
 // Runs a child program without a shell: an argument vector, a working directory, a time limit,
 // and both output streams captured.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,15 @@ std::string resolveProgram(const std::string& program);
 // next to the running program, else `name` on PATH. Throws std::runtime_error naming it, with
 // `hint` (how to build it) when it is found nowhere.
 std::string toolkitProgram(const std::string& given, const std::string& name, const std::string& hint);
+
+// An external renderer's run, checked: a time-out, a failure or a missing `image` (the file it
+// must have written) throws std::runtime_error naming the scene, `who` ran and `program`, with
+// the last 4000 characters of its output.
+void checkRun(const ProcessResult& pr, const std::filesystem::path& scenePath, const std::string& who, const std::string& program,
+              const std::filesystem::path& image, double timeoutSeconds);
+
+// The argument vector as one line, separated by spaces (for reports and messages).
+std::string joinedArgv(const std::vector<std::string>& argv);
 
 // The full path of `program` found on PATH, or "" when it is not there.
 std::string findOnPath(const std::string& program);

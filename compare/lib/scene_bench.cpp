@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "bench_page.h"
@@ -15,6 +14,7 @@
 #include "pov_translate.h"
 #include "process.h"
 #include "text_files.h"
+#include "spectral/core/input_file.h"
 #include "spectral/render/scene_analysis.h"
 #include "spectral/scene/scene_loader.h"
 
@@ -30,19 +30,13 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", p.string()));
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // A program's identity for the cache key: its path, size and modification time (a rebuilt
 // renderer makes new converged renders).
 std::string programStamp(const std::string& program) {
-  std::error_code ec;
-  const auto size = fs::file_size(program, ec);
-  const auto time = fs::last_write_time(program, ec).time_since_epoch().count();
-  return fmt::format("{}@{}@{}", program, ec ? 0 : size, ec ? 0 : static_cast<long long>(time));
+  std::error_code sizeError, timeError;
+  const auto size = fs::file_size(program, sizeError);
+  const auto time = fs::last_write_time(program, timeError).time_since_epoch().count();
+  return fmt::format("{}@{}@{}", program, sizeError ? 0 : size, timeError ? 0 : static_cast<long long>(time));
 }
 
 double loadAverage() {
@@ -67,24 +61,19 @@ struct Run {
 Run runRepeated(const std::vector<std::string>& argv, const fs::path& work, const fs::path& image, int repeats, double timeout,
                 const fs::path& scene, bool pov) {
   std::vector<double> process, render;
+  const std::string who = pov ? "POV-Ray" : "spectral render";
   for (int k = 0; k < repeats; ++k) {
     std::error_code ec;
-    fs::remove(image, ec);
+    fs::remove(image, ec);  // a stale image must not pass for this run's
     const ProcessResult pr = runProcess(argv, work.string(), timeout);
-    std::string args;
-    for (const auto& a : argv) args += " " + a;
-    if (pr.timedOut) throw std::runtime_error(fmt::format("{}: '{}' did not finish within {} s", scene.string(), args, timeout));
-    if (pr.exitCode != 0 || !fs::exists(image))
-      throw std::runtime_error(fmt::format("{}: '{}' failed (exit {}){}:\n{}", scene.string(), args, pr.exitCode,
-                                           fs::exists(image) ? "" : ", no image",
-                                           pr.output.size() > 3000 ? pr.output.substr(pr.output.size() - 3000) : pr.output));
+    checkRun(pr, scene, who, joinedArgv(argv), image, timeout);
     process.push_back(pr.seconds);
     if (pov) {
       const PovTimes t = parsePovTimes(pr.output);
       render.push_back(t.found ? t.renderSeconds() : pr.seconds);
     } else {
       const double t = printedRenderTime(pr.output);
-      if (t < 0) throw std::runtime_error(fmt::format("{}: '{}' printed no render time", scene.string(), args));
+      if (t < 0) throw std::runtime_error(fmt::format("{}: '{}' printed no render time", scene.string(), joinedArgv(argv)));
       render.push_back(t);
     }
   }
@@ -116,7 +105,8 @@ std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const 
   return argv;
 }
 
-// The POV-Ray scene (written once per antialiasing setting: only the command line changes) and its argv.
+// The POV-Ray scene, written for the point about to run (its text is the same for every
+// antialiasing setting; the command line carries the setting), and its argv.
 std::vector<std::string> povArgv(const Job& j, const PovTranslateOptions& po, const std::string& image) {
   const PovTranslation t = translateToPov(j.loaded, po);
   writeFileAtomically(j.work / "scene.pov", t.sdl);
@@ -149,8 +139,8 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
   Job j;
   j.opt = &opt;
   j.scene = scenePath;
-  j.sceneText = fileText(scenePath);
-  j.loaded = loadScene(scenePath.string());
+  j.loaded = loadScene(scenePath.string());  // its errors name the file and place
+  j.sceneText = readInputFile(scenePath.string());
   if (opt.resolution) {
     j.loaded.camera.width = opt.resolution->first;
     j.loaded.camera.height = opt.resolution->second;

@@ -58,26 +58,6 @@ void compareInBlocks(int block, RgbImage& a, RgbImage& b, RenderInfo& ia, Render
   ib.settings.push_back({"compared as", as});
 }
 
-// The external program's run, checked: a time-out, a failure or a missing image is an error
-// naming the scene (`image` is the file it must have written).
-void checkRun(const ProcessResult& pr, const fs::path& scenePath, const std::string& who, const std::string& program,
-              const fs::path& image, double timeout) {
-  if (pr.timedOut)
-    throw std::runtime_error(fmt::format("{}: {} did not finish within {} s", scenePath.string(), who, timeout));
-  if (pr.exitCode == 0 && !fs::exists(image))
-    throw std::runtime_error(fmt::format("{}: {} ({}) exited with status 0 but produced no image: expected '{}'",
-                                         scenePath.string(), who, program, image.string()));
-  if (pr.exitCode != 0)
-    throw std::runtime_error(fmt::format("{}: {} failed (exit {}):\n{}", scenePath.string(), who, pr.exitCode,
-                                         pr.output.size() > 4000 ? pr.output.substr(pr.output.size() - 4000) : pr.output));
-}
-
-std::string joined(const std::vector<std::string>& argv) {
-  std::string args;
-  for (const auto& a : argv) args += (args.empty() ? "" : " ") + a;
-  return args;
-}
-
 ReferenceRender renderPovRay(const Scene& scene, const fs::path& scenePath, const fs::path& work, const std::string& povray,
                              const SceneCompareOptions& opt, int spp, bool jitter) {
   PovTranslateOptions po;
@@ -101,7 +81,7 @@ ReferenceRender renderPovRay(const Scene& scene, const fs::path& scenePath, cons
   // process beside it.
   const PovTimes times = parsePovTimes(pr.output);
   r.info.seconds = times.found ? times.renderSeconds() : pr.seconds;
-  r.info.command = joined(argv);
+  r.info.command = joinedArgv(argv);
   r.info.settings = {{"scene", povFile.string()}};
   if (times.found)
     r.info.settings.push_back({"times (POV-Ray's statistics)",
@@ -141,7 +121,7 @@ ReferenceRender renderOpenGL(const Scene& scene, const fs::path& scenePath, cons
   r.info.label = "OpenGL 1.x fixed function (Mesa llvmpipe, OSMesa)";
   r.info.source = image.string();
   r.info.seconds = pr.seconds;  // glref's whole process: it prints no times of its own
-  r.info.command = joined(argv);
+  r.info.command = joinedArgv(argv);
   r.info.settings = {{"scene", glFile.string()},
                      {"render time", "glref's whole process (it prints no times of its own)"},
                      {"triangles", std::to_string(gl.triangles)},

@@ -146,7 +146,7 @@ int runRender(const RenderArgs& a) {
   if (a.sampling) opt.sampling = parseSampling(*a.sampling);
   opt.pixelSampling = a.pixel == "center" ? PixelSampling::Center : a.pixel == "grid" ? PixelSampling::Grid : PixelSampling::Jitter;
   opt.progress = !a.quiet;
-  if (a.noSkips) opt.skip = SkipOptions{false, false, false, false, false};
+  if (a.noSkips) opt.skip = SkipOptions::allOff();
   opt.spectralBins = a.spectralExr.empty() ? 0 : a.spectralBins;
   if (!stderrExr.empty()) {
     if (isRasterAlgorithm(scene.render.algorithm))

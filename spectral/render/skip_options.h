@@ -15,6 +15,9 @@ struct SkipOptions {
                              // from every surface, with weight 0)
   bool dispersion = true;    // all wavelengths stay on one path through an interface whose n does
                              // not vary with λ (off: every refraction ends the secondary wavelengths)
+
+  // Every skip off (spectral render --no-skips: what the skips save and cost).
+  static SkipOptions allOff() { return {false, false, false, false, false}; }
 };
 
 }  // namespace spectral
