@@ -197,7 +197,6 @@ int runRender(const RenderArgs& a) {
   ImageBuffer xyz = film.xyzImage();
   if (adapt) adaptImage(xyz, *adapt);
   requireFinite(xyz);
-  writeLinearExr(a.exr, xyz, pipeline, &outputs);
   if (!a.png.empty()) writeDisplayImage(a.png, xyz, pipeline, &outputs);
   if (!a.spectralExr.empty()) {
     ImageBuffer preview = xyz;
@@ -207,6 +206,7 @@ int runRender(const RenderArgs& a) {
     for (int b = 0; b < film.options().spectralBins; ++b) wl.push_back(film.binCenter(b));
     writeSpectralExr(a.spectralExr, bins, wl, preview, pipeline.workingSpaceChromaticities(), &outputs);
   }
+  writeLinearExr(a.exr, std::move(xyz), pipeline, &outputs);  // xyz's last use: converted in place
   if (!stderrExr.empty() && frame.errors)
     writeRgbExr(stderrExr, frame.errors->image(), std::nullopt,
                 {{"standardError", "R, G, B hold the standard errors of the pixel's CIE X, Y, Z (Y = 1 for unit radiance; "

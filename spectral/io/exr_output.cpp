@@ -32,6 +32,7 @@ void writeRgbExr(const std::string& path, const ImageBuffer& rgb, const std::opt
   writeAtomically(path, [&](const std::string& tmp) {
     Imf::Header header(rgb.width, rgb.height);
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = kExrZipLevel;
     if (chroma) Imf::addChromaticities(header, toImf(*chroma));
     for (const auto& [k, v] : stringAttributes) header.insert(k, Imf::StringAttribute(v));
     Imf::FrameBuffer fb;
@@ -47,11 +48,9 @@ void writeRgbExr(const std::string& path, const ImageBuffer& rgb, const std::opt
   }, set);
 }
 
-void writeLinearExr(const std::string& path, const ImageBuffer& xyz, const ColorPipeline& pipeline,
-                    AtomicWriteSet* set) {
-  ImageBuffer rgb = xyz;
-  pipeline.toWorkingSpace(rgb);
-  writeRgbExr(path, rgb, pipeline.workingSpaceChromaticities(), {{"colorSpace", pipeline.workingSpace()}}, set);
+void writeLinearExr(const std::string& path, ImageBuffer xyz, const ColorPipeline& pipeline, AtomicWriteSet* set) {
+  pipeline.toWorkingSpace(xyz);
+  writeRgbExr(path, xyz, pipeline.workingSpaceChromaticities(), {{"colorSpace", pipeline.workingSpace()}}, set);
 }
 
 void writeLinearExr(const std::string& path, const Film& film, const ColorPipeline& pipeline) {

@@ -12,14 +12,25 @@ namespace {
 constexpr int kTableSize = static_cast<int>(kLambdaRange) + 1;  // 360..830 at 1 nm: 471 knots
 }
 
-CmfLookup::CmfLookup(Observer o) {
+namespace {
+// The 1 nm table of an observer, built once per process (every film and every tile window of a
+// render shares it: building it costs 1 413 spectrum evaluations).
+std::vector<float> buildCmfTable(Observer o) {
   const double norm = 1.0 / cmfYIntegral(o);
   // One extra knot (a copy of 830 nm) so that interpolation at exactly 830 nm needs no branch.
-  xyz_.resize(3 * (kTableSize + 1));
+  std::vector<float> t(3 * (kTableSize + 1));
   for (int i = 0; i <= kTableSize; ++i) {
     const float l = kLambdaMin + static_cast<float>(std::min(i, kTableSize - 1));
-    for (int a = 0; a < 3; ++a) xyz_[3 * i + a] = static_cast<float>(cmf(o, a)(l) * norm);
+    for (int a = 0; a < 3; ++a) t[3 * i + a] = static_cast<float>(cmf(o, a)(l) * norm);
   }
+  return t;
+}
+}  // namespace
+
+CmfLookup::CmfLookup(Observer o) {
+  static const std::vector<float> cie1931 = buildCmfTable(Observer::CIE1931_2deg);
+  static const std::vector<float> cie1964 = buildCmfTable(Observer::CIE1964_10deg);
+  xyz_ = (o == Observer::CIE1931_2deg ? cie1931 : cie1964).data();
 }
 
 Film::Film(const FilmOptions& o) : opt_(o), cmf_(o.observer) {

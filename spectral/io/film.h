@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../color/colorimetry.h"
+#include "../core/large_buffer.h"
 #include "../core/sampled_spectrum.h"
 #include "../core/spectrum.h"
 #include "../core/wavelengths.h"
@@ -44,7 +45,7 @@ class CmfLookup {
   }
 
  private:
-  std::vector<float> xyz_;  // 3 per nm from kLambdaMin
+  const float* xyz_;  // 3 per nm from kLambdaMin, one table per observer shared by all
 };
 
 // Not synchronised: threads may add samples concurrently only to distinct pixels (e.g. one tile
@@ -173,11 +174,12 @@ class Film {
 
   FilmOptions opt_;
   CmfLookup cmf_;
-  std::vector<Imath::V3d> xyz_;
-  std::vector<double> weight_;
-  std::vector<double> weight2_;      // Σw² per pixel (moments only)
-  std::vector<Imath::V3d> xyz2_;     // Σw·x² per pixel (moments only)
-  std::vector<double> bins_;  // spectralBins per pixel
+  // Per-pixel sums, in huge pages where the kernel has them (core/large_buffer.h).
+  LargeVector<Imath::V3d> xyz_;
+  LargeVector<double> weight_;
+  LargeVector<double> weight2_;   // Σw² per pixel (moments only)
+  LargeVector<Imath::V3d> xyz2_;  // Σw·x² per pixel (moments only)
+  LargeVector<double> bins_;      // spectralBins per pixel
 };
 
 }  // namespace spectral

@@ -4,11 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "../core/large_buffer.h"
+
 namespace spectral {
 
 struct ImageBuffer {
   int width = 0, height = 0, channels = 0;
-  std::vector<float> data;  // row-major, channels interleaved, row 0 at the top
+  LargeVector<float> data;  // row-major, channels interleaved, row 0 at the top (core/large_buffer.h)
 
   ImageBuffer() = default;
   ImageBuffer(int w, int h, int c)

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "atomic_write.h"
+#include "exr_output.h"
 #include "film.h"
 
 namespace spectral {
@@ -139,6 +140,7 @@ void writeSpectralExr(const std::string& path, const ImageBuffer& spectral, cons
   writeAtomically(path, [&](const std::string& tmp) {
     Imf::Header header(spectral.width, spectral.height);
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = kExrZipLevel;
     header.insert("spectralLayoutVersion", Imf::StringAttribute(kSpectralLayoutVersion));
     header.insert("emissiveUnits", Imf::StringAttribute(kEmissiveUnits));
     if (preview && previewChromaticities) Imf::addChromaticities(header, toImf(*previewChromaticities));

@@ -56,6 +56,15 @@ class Integrator {
   // at the integrator's first dimension; counters receive the rays traced here.
   virtual SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                                 RayCounters& counters) const = 0;
+  // The same for a ray whose closest hit the caller has already found (`first`; nullptr when
+  // the ray hits nothing), so that it is not traced twice (the renderer's per-surface reduction
+  // finds it). Same result as Li; this default traces the ray again, integrators that start
+  // with the closest hit override it.
+  virtual SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
+                                    RayCounters& counters) const {
+    (void)first;
+    return Li(ray, w, sampler, counters);
+  }
 };
 
 // An integrator from outside the ray tracer's own choice (integrator_factory.h), given in

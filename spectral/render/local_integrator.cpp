@@ -19,10 +19,15 @@ template <int N>
 SampledSpectrum<N> LocalIntegrator<N>::Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                                           RayCounters& counters) const {
   Hit hit;
-  if (!geometry_.intersect(ray, hit))
-    return this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), w, counters);
-  const SampledSpectrum<N> L = shade(ray, hit, w, sampler, counters);
-  return this->fog(L, hit.t * ray.dir.length(), w, counters);
+  return LiFrom(ray, geometry_.intersect(ray, hit) ? &hit : nullptr, w, sampler, counters);
+}
+
+template <int N>
+SampledSpectrum<N> LocalIntegrator<N>::LiFrom(const Ray& ray, const Hit* hit, const SampledWavelengths<N>& w,
+                                              Sampler& sampler, RayCounters& counters) const {
+  if (!hit) return this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), w, counters);
+  const SampledSpectrum<N> L = shade(ray, *hit, w, sampler, counters);
+  return this->fog(L, hit->t * ray.dir.length(), w, counters);
 }
 
 template <int N>

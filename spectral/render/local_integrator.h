@@ -20,6 +20,8 @@ class LocalIntegrator : public SceneIntegrator<N> {
 
   SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                         RayCounters& counters) const override;
+  SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
+                            RayCounters& counters) const override;
 
   // Shading of a known hit seen along ray, without fog (for tests and for integrators that
   // extend this one). The sampler jitters area-light samples.

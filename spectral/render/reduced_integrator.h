@@ -32,6 +32,14 @@ class ReducedIntegrator : public Integrator<N> {
     w1.pdf[0] = w.pdf[0];
     return inner_->Li(ray, w1, sampler, counters)[0];
   }
+  // The same with the ray's closest hit already found (Integrator::LiFrom).
+  float L1From(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
+               RayCounters& counters) const {
+    SampledWavelengths<1> w1;
+    w1.lambda[0] = w.lambda[0];
+    w1.pdf[0] = w.pdf[0];
+    return inner_->LiFrom(ray, first, w1, sampler, counters)[0];
+  }
   const Spectrum& shape() const { return shape_; }
 
   const Scene& reducedScene() const { return *reduced_; }

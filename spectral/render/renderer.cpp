@@ -234,22 +234,23 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         Film::Prepared<N> prep;
-        // The per-surface reduction: the camera ray's first surface decides. The query is traced
-        // again by the integrator that shades the sample: on the other surfaces' samples it adds
-        // about a quarter of a shaded sample at N = 8 (bench_render: 54 ns a closest hit, 230 ns
-        // a shaded primary ray); handing the hit to the integrators would save it.
+        // The per-surface reduction: the camera ray's first surface decides, and the hit found
+        // for it is handed to whichever integrator shades the sample (LiFrom: not traced twice).
         const ReducedIntegrator<N>* one = reduced;
+        Hit first;
+        const Hit* firstHit = nullptr;
         if (surface) {
-          Hit first;
-          if (geometry_->intersect(ray, first) && first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)])
-            one = surface;
+          if (geometry_->intersect(ray, first)) firstHit = &first;
+          if (firstHit && first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)]) one = surface;
         }
         if (one) {
-          const float L1 = one->L1(ray, w, sampler, counters);
+          const float L1 = surface ? one->L1From(ray, firstHit, w, sampler, counters) : one->L1(ray, w, sampler, counters);
           if (bins) prep = film.prepare(one->shape().sample(w) * L1, w);  // the bins take the samples
           prep.xyz = *separableXyz_ * L1;
         } else {
-          prep = film.prepare(integrator.Li(ray, w, sampler, counters), w);
+          prep = film.prepare(surface ? integrator.LiFrom(ray, firstHit, w, sampler, counters)
+                                      : integrator.Li(ray, w, sampler, counters),
+                              w);
         }
         if (single)
           film.addPrepared(x - ox, y - oy, prep, 1.0f);

@@ -185,3 +185,31 @@ TEST(Render, RejectsBadOptionsAndUnsupportedModels) {
     EXPECT_NO_THROW(Renderer(t, o));
   }
 }
+
+// LiFrom (integrator.h): the local integrator handed the closest hit gives what Li gives by
+// tracing it, bit for bit, on the sphere, the floor and a miss; the counters agree too.
+TEST(Render, LocalIntegratorHandedTheHitGivesLi) {
+  Scene s = exampleScene();
+  s.lights[1] = build::pointLight({1, 5, -2}, Spectrum::blackbody(3200).scaled(1e-5f));
+  const EmbreeScene geo(s);
+  const LocalIntegrator<8> integ(s, geo);
+  const auto w = SampledWavelengths<8>::sampleVisible(0.61f);
+  int hits = 0, misses = 0;
+  for (const Imath::V3f& d : {Imath::V3f(0, -0.2f, 1), Imath::V3f(0.4f, -0.8f, 1), Imath::V3f(0, 1, 1)}) {
+    Ray r;
+    r.origin = {0, 1, -5};
+    r.dir = d.normalized();
+    Hit h;
+    const bool hit = geo.intersect(r, h);
+    (hit ? hits : misses) += 1;
+    Sampler a(3, 1, 2, 0), b(3, 1, 2, 0);
+    RayCounters ca, cb;
+    const auto traced = integ.Li(r, w, a, ca);
+    const auto handed = integ.LiFrom(r, hit ? &h : nullptr, w, b, cb);
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(traced[i], handed[i]) << i;
+    EXPECT_EQ(ca.shadow, cb.shadow);
+    EXPECT_EQ(ca.shadingPoints, cb.shadingPoints);
+  }
+  EXPECT_EQ(misses, 1);
+  EXPECT_EQ(hits, 2);
+}

@@ -47,7 +47,7 @@ class CliDefects : public ::testing::Test {
   fs::path dir_;
 };
 
-bool allFinite(const std::vector<float>& v) {
+bool allFinite(const spectral::LargeVector<float>& v) {
   for (float x : v)
     if (!std::isfinite(x)) return false;
   return true;
