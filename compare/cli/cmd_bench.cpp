@@ -23,12 +23,43 @@ struct BenchArgs {
   std::string input, out = "reports/bench";
   BenchOptions opt;
   std::vector<int> resolution;
+  std::vector<std::string> povRadiosity;  // COUNT:ERROR_BOUND
+  const CLI::Option* povRadiosityOption = nullptr;  // given: its points replace the default ones
+  bool samplesOnly = false;  // no depth, dispersion_samples or radiosity sweeps
 };
+
+// "COUNT:ERROR_BOUND" of --pov-radiosity; throws CLI::ValidationError naming what is wrong.
+PovRadiositySetting parseRadiositySetting(const std::string& s) {
+  const auto colon = s.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no colon");
+    size_t used = 0;
+    PovRadiositySetting r;
+    r.count = std::stoi(s.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument("count");
+    const std::string bound = s.substr(colon + 1);
+    r.errorBound = std::stod(bound, &used);
+    if (used != bound.size()) throw std::invalid_argument("bound");
+    if (r.count < 1 || r.count > 1600 || !(r.errorBound > 0.0 && r.errorBound <= 10.0)) throw std::invalid_argument("range");
+    return r;
+  } catch (const std::logic_error&) {
+    throw CLI::ValidationError(fmt::format("'{}': expected COUNT:ERROR_BOUND, COUNT 1 to 1600 (POV-Ray's limit), ERROR_BOUND in (0, 10]", s));
+  }
+}
 
 int runBench(BenchArgs& a) {
   const std::vector<fs::path> scenes = fs::is_directory(a.input) ? sceneFilesIn(a.input) : std::vector<fs::path>{a.input};
   if (!a.resolution.empty()) a.opt.resolution = std::make_pair(a.resolution[0], a.resolution[1]);
   a.opt.outDir = a.out;
+  if (a.povRadiosityOption && a.povRadiosityOption->count() > 0) {
+    a.opt.povRadiosity.clear();
+    for (const std::string& r : a.povRadiosity) a.opt.povRadiosity.push_back(parseRadiositySetting(r));
+  }
+  if (a.samplesOnly) {
+    a.opt.depths.clear();
+    a.opt.povDispersion.clear();
+    a.opt.povRadiosity.clear();
+  }
   fs::create_directories(a.out);
   std::vector<SceneBenchResult> done;
   std::vector<std::pair<std::string, std::string>> failed;
@@ -82,6 +113,18 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--pov-adaptive", a->opt.povAdaptive, "POV-Ray method 2 thresholds (depth 3)")
       ->check(CLI::Range(0.0, 3.0))
       ->capture_default_str();
+  cmd->add_option("--depths", a->opt.depths, "Whitted and Hall scenes: ray-tree depths below the scene's max_depth, both renderers")
+      ->check(CLI::Range(0, kMaxRenderDepth))
+      ->capture_default_str();
+  cmd->add_option("--depth-spp", a->opt.depthSpp, "our samples per pixel in the depth sweep (POV-Ray: a 4×4 grid)")
+      ->check(CLI::Range(1, kMaxSpp))
+      ->capture_default_str();
+  cmd->add_option("--pov-dispersion", a->opt.povDispersion, "dispersive scenes: POV-Ray's dispersion_samples, at a 4×4 grid")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  a->povRadiosityOption = cmd->add_option("--pov-radiosity", a->povRadiosity,
+                  "path scenes: POV-Ray's radiosity COUNT:ERROR_BOUND points, at a 4×4 grid (default 50:1.8 100:1 200:0.5)")
+      ->each([](const std::string& v) { parseRadiositySetting(v); });
   cmd->add_option("--reference-spp", a->opt.referenceSpp, "samples per pixel of our converged reference")
       ->check(CLI::Range(1, kMaxSpp))
       ->capture_default_str();
@@ -95,6 +138,8 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--povray", a->opt.povray, "the POV-Ray program")->capture_default_str();
   cmd->add_option("--spectral", a->opt.spectral, "our renderer (default: the spectral next to compare, else on PATH)");
   cmd->add_option("--timeout", a->opt.timeoutSeconds, "seconds one run may take")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--samples-only", a->samplesOnly,
+                "sweep samples per pixel and antialiasing only (no depth, dispersion_samples or radiosity sweeps)");
   cmd->add_flag("!--no-skip-series", a->opt.skipsSeries, "no series with every skip off (what the skips save and cost)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
   cmd->footer("Exit status: 0 every scene benched, 1 error (a scene failed: its row says why), 2 usage.");

@@ -44,7 +44,7 @@ std::string plotOf(const std::vector<BenchPoint>& points, BenchClock clock) {
       const size_t at = plot.series.size();
       const std::string colour = kColours[index.size() % 8];  // a series and its dashed twin share it
       plot.series.push_back({p.series, colour, false, {}});
-      if (p.renderer == "POV-Ray") plot.series.push_back({"↳ " + p.series + " against ours", colour, true, {}});
+      if (p.renderer == "POV-Ray") plot.series.push_back({"↳ the same, against ours", colour, true, {}});
       index[p.series] = at;
     }
     const size_t k = index[p.series];

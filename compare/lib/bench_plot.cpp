@@ -52,7 +52,7 @@ std::string logLogSvg(const LogLogPlot& p) {
     if (g > 0) ymin = std::min(ymin, g), ymax = std::max(ymax, g);
   // A little room around the data, so that no point or guide sits on the frame.
   const Axis ax = axisOf(xmin / 1.15, xmax * 1.15), ay = axisOf(ymin / 1.15, ymax * 1.15);
-  const double left = 64, right = p.width - 230.0, top = 30, bottom = p.height - 46.0;
+  const double left = 64, right = p.width - 300.0, top = 30, bottom = p.height - 46.0;
   auto X = [&](double v) { return ax.at(v, left, right); };
   auto Y = [&](double v) { return ay.at(v, bottom, top); };
 

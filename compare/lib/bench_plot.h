@@ -18,7 +18,7 @@ struct LogLogPlot {
   std::string title, xLabel, yLabel;
   std::vector<double> guides;  // y values drawn as dashed horizontal lines, labelled
   std::vector<PlotSeries> series;
-  int width = 760, height = 400;  // the legend takes the right 230 px
+  int width = 860, height = 400;  // the legend takes the right 300 px
 };
 
 // The <svg> element. Axes span the data (and the guides) widened to whole decades' 1-2-5 ticks.

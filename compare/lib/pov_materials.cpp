@@ -166,7 +166,8 @@ std::string povShadowTwinModifiers() {
 }
 
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
-                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images) {
+                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images,
+                int dispersionSamples) {
   const std::string name = "material '" + m.name + "'";
   const spectral::MaterialOptics& o = m.optics;
   const GlobalAlgorithm algo = scene.render.algorithm;
@@ -265,7 +266,7 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
       in += fmt::format(" ior {:.7g}", n555);
       if (m.ior.isDispersive()) {
         const double d = m.ior.n(380.0) / m.ior.n(730.0);
-        const int samples = std::max(7, 2 * scene.render.wavelengths);
+        const int samples = dispersionSamples > 0 ? dispersionSamples : std::max(7, 2 * scene.render.wavelengths);
         in += fmt::format(" dispersion {:.7g} dispersion_samples {}", d, samples);
         const bool povLaw = m.ior.kind() == spectral::Ior::Kind::PovRay;
         fid.add(name + " dispersion", Fidelity::Approximate,

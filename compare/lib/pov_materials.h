@@ -25,8 +25,10 @@ struct PovLook {
 };
 
 // Image textures become EXR files in `images` (one per material, shared by its shapes).
+// dispersionSamples: POV-Ray's bands for a dispersive interior; 0: max(7, 2·render.wavelengths).
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
-                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images);
+                const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images,
+                int dispersionSamples = 0);
 
 // Shared with the OpenGL translation (gl_materials.cpp): the normal-incidence Fresnel
 // reflectance of the material's interface from air, and the (N·H)^e exponent that fits a

@@ -151,7 +151,7 @@ PovTranslation translateToPov(const spectral::Scene& source, const PovTranslateO
 
   for (const auto& s : scene.shapes) {
     const spectral::Material& m = scene.materials.at(static_cast<size_t>(s.material));
-    const PovLook look = povLook(m, s, scene, cs, t.fidelity, t.images);
+    const PovLook look = povLook(m, s, scene, cs, t.fidelity, t.images, opt.dispersionSamples);
     const std::string geometry = shapeGeometry(s, look.uvMapped);
     o << "// " << s.name << "\n" << geometry << "  " << look.texture << "\n";
     if (!look.interior.empty()) o << "  " << look.interior << "\n";

@@ -46,6 +46,7 @@ struct PovTranslateOptions {
   bool jitter = true;
   std::optional<PovRadiosity> radiosity;  // unset: no radiosity block
   std::optional<PovAntialias> antialias;  // set: these options instead of the grid derived from spp
+  int dispersionSamples = 0;  // POV-Ray's bands for dispersive interiors; 0: max(7, 2·render.wavelengths)
 };
 
 // An image the .pov reads (an image texture as linear RGB of its lifted spectra), to be

@@ -10,6 +10,7 @@
 
 #include "bench_page.h"
 #include "image_metrics.h"
+#include "pov_physical.h"
 #include "pov_times.h"
 #include "pov_translate.h"
 #include "process.h"
@@ -107,8 +108,8 @@ std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const 
 
 // The POV-Ray scene, written for the point about to run (its text is the same for every
 // antialiasing setting; the command line carries the setting), and its argv.
-std::vector<std::string> povArgv(const Job& j, const PovTranslateOptions& po, const std::string& image) {
-  const PovTranslation t = translateToPov(j.loaded, po);
+std::vector<std::string> povArgv(const Job& j, const Scene& scene, const PovTranslateOptions& po, const std::string& image) {
+  const PovTranslation t = translateToPov(scene, po);
   writeFileAtomically(j.work / "scene.pov", t.sdl);
   writePovImages(t, j.work);
   std::vector<std::string> argv{j.povray, "-D", "-V", "+FE", "+O" + image, "+Iscene.pov"};
@@ -131,6 +132,28 @@ RgbImage converged(const Job& j, const std::string& what, const std::vector<std:
   fs::copy_file(image, cached.string() + ".tmp", fs::copy_options::overwrite_existing);
   fs::rename(cached.string() + ".tmp", cached);
   return img;
+}
+
+// A material with a wavelength-dependent index that some shape uses.
+bool sceneDisperses(const Scene& scene) {
+  for (const Shape& sh : scene.shapes) {
+    const Material& m = scene.materials[static_cast<size_t>(sh.material)];
+    if (m.hasIor && m.ior.isDispersive()) return true;
+  }
+  return false;
+}
+
+// POV-Ray's radiosity beyond its converged settings (pov_physical.cpp: these cost 22× the time
+// of those and differ from them by mean ΔE00 0.26 on cornell_path), for the reference of the
+// radiosity sweep.
+PovRadiosity fineRadiosity(const Scene& scene) {
+  PovRadiosity r = convergedPovRadiosity(scene);
+  r.count = 1000;
+  r.errorBound = 0.3;
+  r.pretraceEnd = 0.004;
+  r.nearestCount = 10;
+  r.minimumReuse = 0.005;
+  return r;
 }
 
 }  // namespace
@@ -185,23 +208,41 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
   if (opt.skipsSeries) series.emplace_back(counts.front(), false);
   const SceneAnalysis analysis = analyseScene(scene);
   r.skips = analysis.skips;
+  auto ourPoint = [&](const std::string& renderer, const std::string& seriesName, const std::string& setting, double cost,
+                      const std::vector<std::string>& argv, const std::string& image) {
+    const Run run = runRepeated(argv, j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, false);
+    BenchPoint p;
+    p.renderer = renderer;
+    p.series = seriesName;
+    p.setting = setting;
+    p.cost = cost;
+    p.processSeconds = run.process;
+    p.renderSeconds = run.render;
+    p.repeats = opt.repeats;
+    p.own = p.ours = errorOf(readRgbImage((j.work / image).string()), oursRef, cs);
+    r.points.push_back(p);
+    if (!opt.quiet) std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f\n", stem.c_str(), p.setting.c_str(), p.processSeconds, p.own.mean);
+  };
   for (const auto& [n, skips] : series)
     for (int spp : opt.spp) {
       const std::string image = fmt::format("ours_n{}_spp{}{}.exr", n, spp, skips ? "" : "_noskips");
-      const Run run = runRepeated(oursArgv(j, spp, n, image, opt.threads, skips), j.work, j.work / image, opt.repeats,
-                                  opt.timeoutSeconds, scenePath, false);
-      BenchPoint p;
-      p.renderer = skips ? "ours" : kOursNoSkips;
-      p.series = fmt::format("ours, N = {}{}", n, skips ? "" : ", skips off");
-      p.setting = fmt::format("{} spp, N = {}{}", spp, n, skips ? "" : ", skips off");
-      p.cost = spp;
-      p.processSeconds = run.process;
-      p.renderSeconds = run.render;
-      p.repeats = opt.repeats;
-      p.own = p.ours = errorOf(readRgbImage((j.work / image).string()), oursRef, cs);
-      r.points.push_back(p);
-      if (!opt.quiet) std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f\n", stem.c_str(), p.setting.c_str(), p.processSeconds, p.own.mean);
+      ourPoint(skips ? "ours" : kOursNoSkips, fmt::format("ours, N = {}{}", n, skips ? "" : ", skips off"),
+               fmt::format("{} spp, N = {}{}", spp, n, skips ? "" : ", skips off"), spp,
+               oursArgv(j, spp, n, image, opt.threads, skips), image);
     }
+  // The global models' ray tree cut shorter than the scene's max_depth (which the converged
+  // renders keep): the error of truncation against the time it saves, both renderers.
+  std::vector<int> depths;
+  if (isGlobalAlgorithm(algo))
+    for (int d : opt.depths)
+      if (d >= 0 && d < scene.render.maxDepth) depths.push_back(d);
+  for (int d : depths) {
+    const std::string image = fmt::format("ours_depth{}.exr", d);
+    std::vector<std::string> argv = oursArgv(j, opt.depthSpp, counts.front(), image, opt.threads);
+    argv.insert(argv.end(), {"--max-depth", std::to_string(d)});
+    ourPoint("ours", fmt::format("ours, max_depth ({} spp)", opt.depthSpp),
+             fmt::format("max_depth {}, {} spp", d, opt.depthSpp), d, argv, image);
+  }
 
   const bool pov = scene.comparison.value_or(ComparisonSettings{}).reference == ComparisonReference::PovRay && !isRasterAlgorithm(algo);
   if (!pov) {
@@ -213,11 +254,19 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     PovTranslateOptions po;
     po.colorSpace = cs;
     po.antialias = PovAntialias{1, 0.0, 9, true};
-    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, po, "pov_reference.exr"), j.work / "pov_reference.exr",
-                                      fmt::format("pov|{}|{}|{}", po.antialias->depth, common, programStamp(j.povray)), true, r.notes);
+    // Converged in its bands and its radiosity too, so that the sweeps below measure their error.
+    const bool dispersive = sceneDisperses(scene);
+    if (dispersive) po.dispersionSamples = kConvergedDispersionSamples;
+    if (algo == GlobalAlgorithm::Path) po.radiosity = fineRadiosity(scene);
+    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr"), j.work / "pov_reference.exr",
+                                      fmt::format("pov|{}|{}|{}|{}", po.antialias->depth, po.dispersionSamples, common,
+                                                  programStamp(j.povray)),
+                                      true, r.notes);
+    po.dispersionSamples = 0;
+    po.radiosity.reset();
     auto povPoint = [&](const std::string& series, const std::string& setting, double cost, const PovTranslateOptions& o,
-                        const std::string& image) {
-      const Run run = runRepeated(povArgv(j, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
+                        const std::string& image, const Scene& sc) {
+      const Run run = runRepeated(povArgv(j, sc, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
       const RgbImage img = readRgbImage((j.work / image).string());
       BenchPoint p;
       p.renderer = "POV-Ray";
@@ -240,17 +289,43 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
       o.spp = g * g;
       o.jitter = true;
       povPoint("POV-Ray +AM1 grid, jittered", g == 1 ? "-A (1 spp)" : fmt::format("+AM1 +A0 +R{} +J ({} spp)", g, g * g),
-               g * g, o, fmt::format("pov_grid{}.exr", g));
+               g * g, o, fmt::format("pov_grid{}.exr", g), scene);
     }
     for (double t : opt.povAdaptive) {
       PovTranslateOptions o = po;
       o.antialias = PovAntialias{2, t, 3, false};
-      povPoint("POV-Ray +AM2 adaptive", fmt::format("+AM2 +A{:g} +R3", t), 1.0 / t, o, fmt::format("pov_adaptive{:g}.exr", t));
+      povPoint("POV-Ray +AM2 adaptive", fmt::format("+AM2 +A{:g} +R3", t), 1.0 / t, o, fmt::format("pov_adaptive{:g}.exr", t),
+               scene);
     }
+    // The other sweeps at a fixed 4×4 jittered grid (our depth sweep's 16 spp).
+    PovTranslateOptions fixed = po;
+    fixed.antialias.reset();
+    fixed.spp = 16;
+    fixed.jitter = true;
+    for (int d : depths) {
+      Scene cut = scene;
+      cut.render.maxDepth = d;  // max_trace_level d + 1 (pov_translate.cpp)
+      povPoint("POV-Ray max_trace_level (16 spp)",
+               fmt::format("max_trace_level {}, 16 spp", d + 1), d, fixed, fmt::format("pov_depth{}.exr", d), cut);
+    }
+    if (dispersive)
+      for (int b : opt.povDispersion) {
+        PovTranslateOptions o = fixed;
+        o.dispersionSamples = b;
+        povPoint("POV-Ray dispersion_samples (16 spp)", fmt::format("dispersion_samples {}, 16 spp", b), b, o,
+                 fmt::format("pov_dispersion{}.exr", b), scene);
+      }
+    if (algo == GlobalAlgorithm::Path)
+      for (const PovRadiositySetting& rs : opt.povRadiosity) {
+        PovTranslateOptions o = fixed;
+        o.radiosity = convergedPovRadiosity(scene);
+        o.radiosity->count = rs.count;
+        o.radiosity->errorBound = rs.errorBound;
+        povPoint("POV-Ray radiosity (16 spp)", fmt::format("count {}, error_bound {:g}, 16 spp", rs.count, rs.errorBound),
+                 rs.count / rs.errorBound, o, fmt::format("pov_radiosity{}_{:g}.exr", rs.count, rs.errorBound), scene);
+      }
   }
   r.loadAfter = loadAverage();
-  if (scene.render.algorithm == GlobalAlgorithm::Path)
-    r.notes.push_back("POV-Ray's radiosity stays at its converged settings (compare/lib/pov_physical.h): only its antialiasing is swept");
 
   std::vector<std::string> settings{
       fmt::format("size {}; {} thread(s) in every swept run, both renderers", size, opt.threads),
@@ -260,7 +335,12 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
                   opt.repeats),
       fmt::format("our converged reference: {} spp, {} wavelengths evenly spaced (sampling \"even\"), stratified pixel samples",
                   opt.referenceSpp, opt.referenceWavelengths),
-      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid)",
+      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid); "
+      "dispersive interiors at dispersion_samples " + std::to_string(kConvergedDispersionSamples) +
+          "; for path scenes its radiosity at count 1000, error_bound 0.3, pretrace_end 0.004, nearest_count 10, minimum_reuse 0.005",
+      fmt::format("the depth sweep (global models: ours --max-depth at {} spp, POV-Ray max_trace_level at a 4×4 jittered grid) "
+                  "and POV-Ray's dispersion_samples and radiosity sweeps (at the 4×4 grid) run below the scene's own settings",
+                  opt.depthSpp),
       fmt::format("machine load (1-minute average): {:.2f} before, {:.2f} after", r.loadBefore, r.loadAfter)};
   const std::string html = benchPageHtml(r, scene.description, settings);
   writeFilesAtomically({{opt.outDir / (stem + ".bench.csv"), benchCsv(r.points)}, {opt.outDir / r.href, html}});

@@ -1,6 +1,8 @@
 // `compare bench`: one scene's run time against error. Our renderer swept over samples per pixel
-// (at each of the given wavelength counts), POV-Ray over its antialiasing (method 1 grids and
-// method 2 adaptive thresholds); every point run as a whole process `repeats` times, the medians
+// (at each of the given wavelength counts) and, for the global models, the ray tree's depth;
+// POV-Ray over its antialiasing (method 1 grids and method 2 adaptive thresholds), its
+// max_trace_level, its dispersion_samples (dispersive scenes) and its radiosity count and
+// error_bound (path scenes); every point run as a whole process `repeats` times, the medians
 // of its process and render-alone times kept; its error (mean and p99 ΔE00, relMSE) against a
 // converged render of its own (ours: deterministic evenly spaced wavelengths at high spp;
 // POV-Ray: method 1 at 9×9 jittered) and, for POV-Ray, also against ours, so that its noise and
@@ -17,12 +19,27 @@
 
 namespace spectral::compare {
 
+// One point of POV-Ray's radiosity sweep (its other settings: pov_physical.cpp's converged ones).
+struct PovRadiositySetting {
+  int count = 200;
+  double errorBound = 0.5;
+};
+
+// POV-Ray's bands in its converged render of a dispersive scene.
+inline constexpr int kConvergedDispersionSamples = 64;
+
 struct BenchOptions {
   std::filesystem::path outDir;
   std::vector<int> spp{1, 4, 16, 64, 256};  // our sweep
   std::vector<int> wavelengths;             // one series per count; empty: the scene's
   std::vector<int> povGrid{1, 2, 4, 8};     // POV-Ray method 1, R×R samples (1: no antialiasing)
   std::vector<double> povAdaptive{0.3, 0.1, 0.03};  // POV-Ray method 2 thresholds, at depth 3
+  // The global models (Whitted, Hall): ray-tree depths below the scene's max_depth, ours at
+  // depthSpp, POV-Ray (max_trace_level = depth + 1) at a 4×4 jittered grid.
+  std::vector<int> depths{1, 2, 3};
+  int depthSpp = 16;
+  std::vector<int> povDispersion{2, 4, 8, 16};  // dispersive scenes: POV-Ray's bands, at a 4×4 grid
+  std::vector<PovRadiositySetting> povRadiosity{{50, 1.8}, {100, 1.0}, {200, 0.5}};  // path scenes, at a 4×4 grid
   int referenceSpp = 1024, referenceWavelengths = 16;
   int repeats = 3;
   int threads = 1;                              // both renderers' threads in the sweep

@@ -50,8 +50,9 @@ struct RenderArgs {
   int spectralBins = 47;  // 10 nm bins over 360–830 nm
   bool quiet = false;
   std::vector<int> resolution;  // W H, overriding the scene's camera.resolution
-  bool printTime = false;
-  bool noSkips = false;  // every skip of scene_analysis.h off (to measure what they save)  // print the render alone's time on stdout (compare bench reads it)
+  bool printTime = false;  // print the render alone's time on stdout (compare bench reads it)
+  bool noSkips = false;    // every skip of scene_analysis.h off (to measure what they save)
+  std::optional<int> maxDepth;  // overrides render.max_depth (compare bench sweeps it)
   std::string ocio, colorSpace, display, view;
   std::string solution;  // "radiosity": draw this solution file instead of solving
 };
@@ -132,6 +133,7 @@ int runRender(const RenderArgs& a) {
     if (static_cast<long long>(a.resolution[0]) * a.resolution[1] > kMaxImagePixels)
       throw std::invalid_argument(fmt::format("--resolution {} {}: more than {} pixels", a.resolution[0], a.resolution[1], kMaxImagePixels));
   }
+  if (a.maxDepth) scene.render.maxDepth = *a.maxDepth;
   // The path tracer's standard errors: OUT.stderr.exr beside OUT.exr unless named.
   std::string stderrExr = a.stderrExr;
   if (stderrExr.empty() && scene.render.algorithm == GlobalAlgorithm::Path)
@@ -279,6 +281,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--resolution", args->resolution, "W H: the image size instead of the scene's camera.resolution")
       ->expected(2)
       ->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_option("--max-depth", args->maxDepth, "the ray tree's (or path's) depth instead of the scene's render.max_depth")
+      ->check(CLI::Range(0, kMaxRenderDepth));
   cmd->add_flag("--no-skips", args->noSkips,
                 "turn every skip off (shadow-ray culling, fog, the wavelength reductions, transmission, dispersion; spectral info lists them)");
   cmd->add_flag("--print-time", args->printTime,

@@ -1,7 +1,8 @@
 // `compare bench`: a small sweep of ours and POV-Ray's on a 32 × 24 Phong scene, end to end —
 // the CSV's points, our error falling with the samples, the page's two plots and reach table, the
-// index, the converged renders cached; and its errors (a radiosity scene, a missing file, a folder
-// with a bad scene) named, with a non-zero exit.
+// index, the converged renders cached; the depth and dispersion sweeps on a Whitted glass scene;
+// and its errors (a radiosity scene, a missing file, a folder with a bad scene, a bad
+// --pov-radiosity point) named, with a non-zero exit.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -117,6 +118,57 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
   EXPECT_NE(read(out / "lifted.bench.html").find("converged render: cached"), std::string::npos);
 }
 
+// The sweeps beyond the samples: a Whitted scene with a mirror and a dispersive glass sphere,
+// max_depth 3. Ours and POV-Ray's ray trees cut at depth 0 and 1 (max_trace_level 1 and 2), and
+// POV-Ray's dispersion bands at 2 and 8.
+const char* kGlassScene = R"({"description": "a mirror and a dispersive glass sphere over a checker floor",
+ "camera": {"position": [0, 1.2, -5], "look_at": [0, 0.8, 0], "fov": 40, "resolution": [32, 24]},
+ "materials": {"mirror": {"model": "phong", "ka": 0.05, "kd": 0.1, "ks": 0.7, "m": 60},
+               "glass": {"model": "phong", "ka": 0, "kd": 0, "ks": 0.1, "m": 120, "kt": 0.9, "ior": "N-SF11"},
+               "floor": {"model": "lambert", "ka": 0.3, "kd": {"checker": [0.8, 0.15], "scale": 1}}},
+ "lights": [{"type": "ambient", "Ea": 0.1}, {"type": "point", "position": [2, 4, -3], "I": 0.8}],
+ "objects": [{"type": "sphere", "center": [-1.1, 1, 0], "radius": 1, "material": "mirror"},
+             {"type": "sphere", "center": [1.1, 1, -0.5], "radius": 0.9, "material": "glass"},
+             {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}],
+ "render": {"algorithm": "whitted", "max_depth": 3, "wavelengths": 8, "spp": 16, "seed": 1}})";
+
+TEST(CompareBench, SweepsTheRayTreeDepthAndPovRaysDispersionBands) {
+  const fs::path scene = kDir / "glass.json", out = kDir / "glass-out";
+  write(scene, kGlassScene);
+  const auto r = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() +
+                                            "' --spp 16 --pov-grid 4 --pov-adaptive 0.3 --repeats 1 --reference-spp 128 "
+                                            "--no-skip-series --depths 0 1 5 --depth-spp 16 --pov-dispersion 2 8 -q");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto rows = csvRows(read(out / "glass.bench.csv"));
+  // header; ours 16 spp, max_depth 0 and 1 (5 is not below the scene's 3: not run); POV-Ray +R4,
+  // +AM2 0.3, max_trace_level 1 and 2, dispersion_samples 2 and 8
+  ASSERT_EQ(rows.size(), 1u + 3u + 6u) << read(out / "glass.bench.csv");
+  auto row = [&](const std::string& setting) -> const std::vector<std::string>& {
+    for (const auto& x : rows)
+      if (x.size() > 2 && x[2] == setting) return x;
+    ADD_FAILURE() << "no point '" << setting << "'";
+    return rows[0];
+  };
+  const double full = std::stod(row("16 spp, N = 8")[7]), d0 = std::stod(row("max_depth 0, 16 spp")[7]),
+               d1 = std::stod(row("max_depth 1, 16 spp")[7]);
+  // Each level cut takes light out of the mirror and the glass: far more error than the noise.
+  EXPECT_GT(d0, 1.5 * d1);
+  EXPECT_GT(d1, 2.0 * full);
+  EXPECT_EQ(row("max_depth 1, 16 spp")[1], "ours, max_depth (16 spp)");
+  // POV-Ray's tree cut at the same place loses the same light: its error against its own
+  // converged render is our truncation error to within what separates the two renderers and the
+  // noise (a third, against a cut that costs ΔE00 several times the noise).
+  const double p0 = std::stod(row("max_trace_level 1, 16 spp")[7]), p1 = std::stod(row("max_trace_level 2, 16 spp")[7]);
+  EXPECT_NEAR(p0, d0, d0 / 3.0);
+  EXPECT_NEAR(p1, d1, d1 / 3.0);
+  // Two bands split the glass's light into two colours: more error than eight.
+  EXPECT_GT(std::stod(row("dispersion_samples 2, 16 spp")[7]), std::stod(row("dispersion_samples 8, 16 spp")[7]));
+  EXPECT_EQ(row("dispersion_samples 8, 16 spp")[1], "POV-Ray dispersion_samples (16 spp)");
+  const std::string page = read(out / "glass.bench.html");
+  EXPECT_NE(page.find("POV-Ray max_trace_level (16 spp)"), std::string::npos);
+  EXPECT_NE(page.find("dispersion_samples 64"), std::string::npos);  // its converged render's bands
+}
+
 TEST(CompareBench, ErrorsNameTheSceneAndExitNonZero) {
   const fs::path rad = kDir / "errors" / "rad.json", out = kDir / "errors-out";
   write(rad, R"({"camera": {"resolution": [8, 8]},
@@ -131,6 +183,10 @@ TEST(CompareBench, ErrorsNameTheSceneAndExitNonZero) {
   const auto missing = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "nope.json").string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(missing.status, 2);  // usage: CLI11's existing-path check
   EXPECT_NE(missing.err.find("nope.json"), std::string::npos);
+  const auto badRadiosity =
+      spectral::test::runProgram("'" + kCompare + "' bench '" + rad.string() + "' -o '" + out.string() + "' --pov-radiosity 100:1 50");
+  EXPECT_EQ(badRadiosity.status, 2);
+  EXPECT_NE(badRadiosity.err.find("'50': expected COUNT:ERROR_BOUND"), std::string::npos) << badRadiosity.err;
 
   // A folder: the bad scene's row says why, the others are benched, the exit is 1.
   write(kDir / "errors" / "broken.json", "{\"camera\": ");
