@@ -119,6 +119,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--depth-spp", a->opt.depthSpp, "our samples per pixel in the depth sweep (POV-Ray: a 4×4 grid)")
       ->check(CLI::Range(1, kMaxSpp))
       ->capture_default_str();
+  cmd->add_option("--elements", a->opt.elements, "radiosity scenes: our element counts (each point solves; beside our path tracer at each --spp)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   cmd->add_option("--pov-dispersion", a->opt.povDispersion, "dispersive scenes: POV-Ray's dispersion_samples, at a 4×4 grid")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();

@@ -181,9 +181,14 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
   const Scene& scene = j.loaded;
   const std::string cs = scene.render.colorSpace;
   const GlobalAlgorithm algo = scene.render.algorithm;
-  if (algo == GlobalAlgorithm::Radiosity)
-    throw std::runtime_error(fmt::format("{}: radiosity scenes are not swept by compare bench (their elements and ε: "
-                                         "bench/radiosity_convergence.sh and bench_radiosity)", scenePath.string()));
+  // A radiosity scene: our converged render is the path tracer's (compare's path reference), and
+  // our sweeps are the element count (the solve included in every point) and the path tracer's spp.
+  const bool radiosity = algo == GlobalAlgorithm::Radiosity;
+  const int pathDepth = scene.comparison.value_or(ComparisonSettings{}).pathReference.value_or(PathReferenceSettings{}).maxDepth;
+  const std::vector<std::string> pathTraced{"--path-traced", "--max-depth", std::to_string(pathDepth)};
+  // A missing POV-Ray fails now, before anything is rendered.
+  const bool pov = scene.comparison.value_or(ComparisonSettings{}).reference == ComparisonReference::PovRay && !isRasterAlgorithm(algo);
+  if (pov) j.povray = resolveProgram(opt.povray);
   const std::string size = fmt::format("{}×{}", scene.camera.width, scene.camera.height);
   const std::string common = fmt::format("{}|{}|threads-independent", size, j.sceneText);
 
@@ -192,12 +197,14 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
   std::vector<std::string> refArgv = oursArgv(j, opt.referenceSpp, opt.referenceWavelengths, "reference.exr", 0);
   // Its own seed, so that its pixel samples are not those of a sweep point at the same count.
   refArgv.insert(refArgv.end(), {"--sampling", "even", "--seed", "2654435769"});
+  if (radiosity) refArgv.insert(refArgv.end(), pathTraced.begin(), pathTraced.end());
   const int maxSpp = opt.spp.empty() ? 1 : *std::max_element(opt.spp.begin(), opt.spp.end());
   if (opt.referenceSpp < 4 * maxSpp)
     r.notes.push_back(fmt::format("the reference has {} spp, fewer than 4× the sweep's {}: the last points' error is partly the "
                                   "reference's own noise", opt.referenceSpp, maxSpp));
   const RgbImage oursRef = converged(j, "ours", refArgv, j.work / "reference.exr",
-                                     fmt::format("ours|{}|{}|{}|{}", opt.referenceSpp, opt.referenceWavelengths, common, programStamp(j.spectral)),
+                                     fmt::format("ours|{}|{}|{}|{}|{}", opt.referenceSpp, opt.referenceWavelengths,
+                                                 radiosity ? joinedArgv(pathTraced) : "", common, programStamp(j.spectral)),
                                      false, r.notes);
 
   std::vector<int> counts = opt.wavelengths;
@@ -223,6 +230,23 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     r.points.push_back(p);
     if (!opt.quiet) std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f\n", stem.c_str(), p.setting.c_str(), p.processSeconds, p.own.mean);
   };
+  if (radiosity) {
+    for (int e : opt.elements) {
+      const std::string image = fmt::format("ours_elements{}.exr", e);
+      std::vector<std::string> argv = oursArgv(j, scene.render.spp, counts.front(), image, opt.threads);
+      argv.insert(argv.end(), {"--elements", std::to_string(e)});
+      ourPoint("ours", fmt::format("ours, radiosity ({} solver)", radiositySolverName(scene.render.radiosity.solver)),
+               fmt::format("{} elements", e), e, argv, image);
+    }
+    for (int spp : opt.spp) {
+      const std::string image = fmt::format("ours_path_spp{}.exr", spp);
+      std::vector<std::string> argv = oursArgv(j, spp, opt.referenceWavelengths, image, opt.threads);
+      argv.insert(argv.end(), pathTraced.begin(), pathTraced.end());
+      ourPoint("ours", fmt::format("ours, path traced, N = {}", opt.referenceWavelengths), fmt::format("path, {} spp", spp), spp, argv,
+               image);
+    }
+    series.clear();  // the display's spp changes little of a radiosity image: not swept
+  }
   for (const auto& [n, skips] : series)
     for (int spp : opt.spp) {
       const std::string image = fmt::format("ours_n{}_spp{}{}.exr", n, spp, skips ? "" : "_noskips");
@@ -244,20 +268,18 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
              fmt::format("max_depth {}, {} spp", d, opt.depthSpp), d, argv, image);
   }
 
-  const bool pov = scene.comparison.value_or(ComparisonSettings{}).reference == ComparisonReference::PovRay && !isRasterAlgorithm(algo);
   if (!pov) {
     r.notes.push_back(fmt::format("POV-Ray not run: the scene's reference is {} (algorithm {})",
                                   comparisonReferenceName(scene.comparison.value_or(ComparisonSettings{}).reference),
                                   globalAlgorithmName(algo)));
   } else {
-    j.povray = resolveProgram(opt.povray);
     PovTranslateOptions po;
     po.colorSpace = cs;
     po.antialias = PovAntialias{1, 0.0, 9, true};
     // Converged in its bands and its radiosity too, so that the sweeps below measure their error.
     const bool dispersive = sceneDisperses(scene);
     if (dispersive) po.dispersionSamples = kConvergedDispersionSamples;
-    if (algo == GlobalAlgorithm::Path) po.radiosity = fineRadiosity(scene);
+    if (isPhysicalAlgorithm(algo)) po.radiosity = fineRadiosity(scene);
     const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr"), j.work / "pov_reference.exr",
                                       fmt::format("pov|{}|{}|{}|{}", po.antialias->depth, po.dispersionSamples, common,
                                                   programStamp(j.povray)),
@@ -315,7 +337,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
         povPoint("POV-Ray dispersion_samples (16 spp)", fmt::format("dispersion_samples {}, 16 spp", b), b, o,
                  fmt::format("pov_dispersion{}.exr", b), scene);
       }
-    if (algo == GlobalAlgorithm::Path)
+    if (isPhysicalAlgorithm(algo))
       for (const PovRadiositySetting& rs : opt.povRadiosity) {
         PovTranslateOptions o = fixed;
         o.radiosity = convergedPovRadiosity(scene);
@@ -337,7 +359,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
                   opt.referenceSpp, opt.referenceWavelengths),
       "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid); "
       "dispersive interiors at dispersion_samples " + std::to_string(kConvergedDispersionSamples) +
-          "; for path scenes its radiosity at count 1000, error_bound 0.3, pretrace_end 0.004, nearest_count 10, minimum_reuse 0.005",
+          "; for path and radiosity scenes its radiosity at count 1000, error_bound 0.3, pretrace_end 0.004, nearest_count 10, minimum_reuse 0.005",
       fmt::format("the depth sweep (global models: ours --max-depth at {} spp, POV-Ray max_trace_level at a 4×4 jittered grid) "
                   "and POV-Ray's dispersion_samples and radiosity sweeps (at the 4×4 grid) run below the scene's own settings",
                   opt.depthSpp),

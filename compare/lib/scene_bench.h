@@ -2,7 +2,8 @@
 // (at each of the given wavelength counts) and, for the global models, the ray tree's depth;
 // POV-Ray over its antialiasing (method 1 grids and method 2 adaptive thresholds), its
 // max_trace_level, its dispersion_samples (dispersive scenes) and its radiosity count and
-// error_bound (path scenes); every point run as a whole process `repeats` times, the medians
+// error_bound (path and radiosity scenes); radiosity scenes over the element count, beside our
+// path tracer, against its converged render (compare's path reference); every point run as a whole process `repeats` times, the medians
 // of its process and render-alone times kept; its error (mean and p99 ΔE00, relMSE) against a
 // converged render of its own (ours: deterministic evenly spaced wavelengths at high spp;
 // POV-Ray: method 1 at 9×9 jittered) and, for POV-Ray, also against ours, so that its noise and
@@ -39,7 +40,10 @@ struct BenchOptions {
   std::vector<int> depths{1, 2, 3};
   int depthSpp = 16;
   std::vector<int> povDispersion{2, 4, 8, 16};  // dispersive scenes: POV-Ray's bands, at a 4×4 grid
-  std::vector<PovRadiositySetting> povRadiosity{{50, 1.8}, {100, 1.0}, {200, 0.5}};  // path scenes, at a 4×4 grid
+  std::vector<PovRadiositySetting> povRadiosity{{50, 1.8}, {100, 1.0}, {200, 0.5}};  // path, radiosity scenes, at a 4×4 grid
+  // Radiosity scenes: our element counts (the scene's solver and display; each point solves),
+  // beside our path tracer at each spp; both against our path-traced converged render.
+  std::vector<int> elements{800, 3200, 12800};
   int referenceSpp = 1024, referenceWavelengths = 16;
   int repeats = 3;
   int threads = 1;                              // both renderers' threads in the sweep

@@ -53,6 +53,8 @@ struct RenderArgs {
   bool printTime = false;  // print the render alone's time on stdout (compare bench reads it)
   bool noSkips = false;    // every skip of scene_analysis.h off (to measure what they save)
   std::optional<int> maxDepth;  // overrides render.max_depth (compare bench sweeps it)
+  std::optional<int> elements;  // overrides render.radiosity.elements (compare bench sweeps it)
+  bool pathTraced = false;      // a radiosity scene through the path tracer (its reference)
   std::string ocio, colorSpace, display, view;
   std::string solution;  // "radiosity": draw this solution file instead of solving
 };
@@ -132,6 +134,19 @@ int runRender(const RenderArgs& a) {
     scene.camera.height = a.resolution[1];
     if (static_cast<long long>(a.resolution[0]) * a.resolution[1] > kMaxImagePixels)
       throw std::invalid_argument(fmt::format("--resolution {} {}: more than {} pixels", a.resolution[0], a.resolution[1], kMaxImagePixels));
+  }
+  if (a.elements) {
+    if (scene.render.algorithm != GlobalAlgorithm::Radiosity)
+      throw std::invalid_argument(fmt::format("--elements: the scene's render.algorithm is \"{}\", not \"radiosity\"",
+                                              globalAlgorithmName(scene.render.algorithm)));
+    scene.render.radiosity.elements = *a.elements;
+  }
+  if (a.pathTraced) {
+    if (scene.render.algorithm != GlobalAlgorithm::Radiosity && scene.render.algorithm != GlobalAlgorithm::Path)
+      throw std::invalid_argument(fmt::format("--path-traced: for radiosity scenes (Lambertian transport); the scene's "
+                                              "render.algorithm is \"{}\"", globalAlgorithmName(scene.render.algorithm)));
+    if (!a.solution.empty()) throw std::invalid_argument("--path-traced draws no radiosity solution: leave --solution out");
+    scene.render.algorithm = GlobalAlgorithm::Path;
   }
   if (a.maxDepth) scene.render.maxDepth = *a.maxDepth;
   // The path tracer's standard errors: OUT.stderr.exr beside OUT.exr unless named.
@@ -283,6 +298,10 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--max-depth", args->maxDepth, "the ray tree's (or path's) depth instead of the scene's render.max_depth")
       ->check(CLI::Range(0, kMaxRenderDepth));
+  cmd->add_option("--elements", args->elements, "render.algorithm \"radiosity\": the element count instead of render.radiosity.elements")
+      ->check(CLI::Range(1, 1000000));  // the scene file's limit
+  cmd->add_flag("--path-traced", args->pathTraced,
+                "render.algorithm \"radiosity\": render the scene with the path tracer instead (compare's path reference)");
   cmd->add_flag("--no-skips", args->noSkips,
                 "turn every skip off (shadow-ray culling, fog, the wavelength reductions, transmission, dispersion; spectral info lists them)");
   cmd->add_flag("--print-time", args->printTime,

@@ -1,8 +1,8 @@
 // `compare bench`: a small sweep of ours and POV-Ray's on a 32 × 24 Phong scene, end to end —
 // the CSV's points, our error falling with the samples, the page's two plots and reach table, the
 // index, the converged renders cached; the depth and dispersion sweeps on a Whitted glass scene;
-// and its errors (a radiosity scene, a missing file, a folder with a bad scene, a bad
-// --pov-radiosity point) named, with a non-zero exit.
+// a radiosity scene's elements beside the path tracer; and its errors (a missing POV-Ray, a
+// missing file, a folder with a bad scene, a bad --pov-radiosity point) named, with a non-zero exit.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -169,16 +169,45 @@ TEST(CompareBench, SweepsTheRayTreeDepthAndPovRaysDispersionBands) {
   EXPECT_NE(page.find("dispersion_samples 64"), std::string::npos);  // its converged render's bands
 }
 
+// A radiosity scene: our element counts and our path tracer's spp, both against the path
+// tracer's converged render (POV-Ray is not run: the scene's reference is our ray tracer).
+TEST(CompareBench, SweepsRadiosityElementsBesideThePathTracer) {
+  const fs::path scene = kDir / "rad.json", out = kDir / "rad-out";
+  write(scene, R"({"camera": {"position": [0.5, 0.5, -1.5], "look_at": [0.5, 0.3, 0.5], "fov": 50, "resolution": [32, 24]},
+   "materials": {"lamp": {"model": "lambert", "kd": 0.5, "emission": 1},
+                 "floor": {"model": "lambert", "kd": {"rgb": [0.7, 0.5, 0.3]}}},
+   "objects": [{"type": "quad", "corner": [0.3, 1, 0.3], "edge1": [0.4, 0, 0], "edge2": [0, 0, 0.4], "material": "lamp"},
+               {"type": "quad", "corner": [0, 0, 0], "edge1": [0, 0, 1], "edge2": [1, 0, 0], "material": "floor"}],
+   "render": {"algorithm": "radiosity", "spp": 16, "radiosity": {"ambient": false}},
+   "compare": {"reference": "raytracer"}})");
+  const auto r = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() +
+                                            "' --elements 4 1024 --spp 4 16 --reference-spp 256 --repeats 1 -q");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto rows = csvRows(read(out / "rad.bench.csv"));
+  ASSERT_EQ(rows.size(), 1u + 4u) << read(out / "rad.bench.csv");
+  EXPECT_EQ(rows[1][1], "ours, radiosity (progressive solver)");
+  EXPECT_EQ(rows[1][2], "4 elements");
+  EXPECT_EQ(rows[3][1], "ours, path traced, N = 16");
+  // Finer elements follow the floor's fall-off better (measured 0.163 → 0.110 mean ΔE00); the
+  // path tracer's noise falls as 1/√spp (0.199 → 0.062).
+  EXPECT_LT(std::stod(rows[2][7]), 0.8 * std::stod(rows[1][7]));
+  EXPECT_LT(std::stod(rows[4][7]), 0.5 * std::stod(rows[3][7]));
+  EXPECT_NE(read(out / "rad.bench.html").find("POV-Ray not run"), std::string::npos);
+}
+
 TEST(CompareBench, ErrorsNameTheSceneAndExitNonZero) {
   const fs::path rad = kDir / "errors" / "rad.json", out = kDir / "errors-out";
   write(rad, R"({"camera": {"resolution": [8, 8]},
    "materials": {"w": {"model": "lambert", "kd": 0.5, "emission": 1}},
    "objects": [{"type": "quad", "corner": [0, 0, 1], "edge1": [1, 0, 0], "edge2": [0, 1, 0], "material": "w"}],
    "render": {"algorithm": "radiosity"}})");
-  const auto one = spectral::test::runProgram("'" + kCompare + "' bench '" + rad.string() + "' -o '" + out.string() + "'" + kSweep);
+  // A POV-Ray that is not there: named before anything is rendered, nothing written.
+  const auto one = spectral::test::runProgram("'" + kCompare + "' bench '" + rad.string() + "' -o '" + out.string() + "'" + kSweep +
+                                              " --povray /nonexistent/povray");
   EXPECT_EQ(one.status, 1);
-  EXPECT_NE(one.err.find(rad.string() + ": radiosity scenes are not swept"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("/nonexistent/povray"), std::string::npos) << one.err;
   EXPECT_FALSE(fs::exists(out / "rad.bench.html"));
+  EXPECT_FALSE(fs::exists(out / "cache"));
 
   const auto missing = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "nope.json").string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(missing.status, 2);  // usage: CLI11's existing-path check
@@ -189,12 +218,16 @@ TEST(CompareBench, ErrorsNameTheSceneAndExitNonZero) {
   EXPECT_NE(badRadiosity.err.find("'50': expected COUNT:ERROR_BOUND"), std::string::npos) << badRadiosity.err;
 
   // A folder: the bad scene's row says why, the others are benched, the exit is 1.
-  write(kDir / "errors" / "broken.json", "{\"camera\": ");
-  const auto folder = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "errors").string() + "' -o '" + out.string() + "'" + kSweep);
+  write(kDir / "folder" / "broken.json", "{\"camera\": ");
+  std::string good = kScene;
+  good.replace(good.rfind('}'), 1, R"(, "compare": {"reference": "raytracer"}})");  // ours alone: quick
+  write(kDir / "folder" / "good.json", good);
+  const auto folder = spectral::test::runProgram("'" + kCompare + "' bench '" + (kDir / "folder").string() + "' -o '" + out.string() + "'" + kSweep);
   EXPECT_EQ(folder.status, 1);
   const std::string index = read(out / "index.html");
   EXPECT_NE(index.find("broken"), std::string::npos);
-  EXPECT_NE(index.find("radiosity scenes are not swept"), std::string::npos);
+  EXPECT_NE(index.find("broken.json"), std::string::npos);  // the error names the file
+  EXPECT_NE(index.find("href=\"good.bench.html\""), std::string::npos);
 }
 
 }  // namespace
