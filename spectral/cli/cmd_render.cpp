@@ -185,7 +185,9 @@ int runRender(const RenderArgs& a) {
   if (scene.render.white && scene.render.adaptation != AdaptationMethod::None)
     adapt = adaptationMatrix(whiteXyz(*scene.render.white, opt.observer), xyYToXyz(Chromaticity{0.3127, 0.3290}, 1.0),
                              scene.render.adaptation);
+  const auto pipelineStart = std::chrono::steady_clock::now();
   const ColorPipeline pipeline(co);
+  const double pipelineSeconds = secondsSince(pipelineStart);  // not the render's: taken off its time below
 
   // Ray tracer or rasteriser, by render.algorithm; under mpirun the ranks share the frame and
   // rank 0 alone writes it (spectral/mpi/distributed_render.h). "radiosity" solves (or reads
@@ -204,7 +206,7 @@ int runRender(const RenderArgs& a) {
   std::optional<radiosity::RadiosityFrame> rad;
   if (scene.render.algorithm == GlobalAlgorithm::Radiosity) rad = radiosity::renderRadiosityFrame(scene, opt, loaded ? &*loaded : nullptr);
   const RenderedFrame frame = rad ? std::move(rad->frame) : renderFrameShared(scene, opt, group);
-  const double renderSeconds = secondsSince(loadStart);
+  const double renderSeconds = secondsSince(loadStart) - pipelineSeconds;
   if (group.rank != 0) return 0;
   const Film& film = frame.film;
   if (group.distributed() && !a.quiet)

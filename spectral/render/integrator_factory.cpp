@@ -34,6 +34,7 @@ IntegratorChoice<N> chooseIntegrator(const Scene& scene, const EmbreeScene& geom
       auto inner = makeFullIntegrator<1>(*reduced, geometry, skip);
       c.surface = std::make_unique<ReducedIntegrator<N>>(std::move(reduced), std::move(surf->shape), std::move(inner));
       c.flatShape = std::move(surf->flatShape);
+      c.surfaceFog = std::move(surf->fog);
     }
   }
   return c;

@@ -3,6 +3,7 @@
 // scene_analysis.h.
 #pragma once
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "../core/wavelength_counts.h"
@@ -25,6 +26,7 @@ struct IntegratorChoice {
   std::unique_ptr<ReducedIntegrator<N>> reduced;
   std::unique_ptr<ReducedIntegrator<N>> surface;
   std::vector<char> flatShape;
+  std::optional<Fog> surfaceFog;  // SurfaceReduction::fog: blended by the renderer on surface's samples
 
   const Integrator<N>& integrator() const {
     if (reduced) return *reduced;

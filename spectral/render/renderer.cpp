@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <cstdio>
 #include <mutex>
 #include <numeric>
@@ -26,6 +27,7 @@
 #include "tile_plan.h"
 #include "embree_scene.h"
 #include "../core/wavelength_counts.h"
+#include "../models/fog.h"
 #include "integrator_factory.h"
 #include "../core/elapsed.h"
 #include "sampler.h"
@@ -136,6 +138,7 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
   integrators_ = std::make_unique<Integrators>();
   // Constructing the integrator checks the scene now, before any pixel is rendered.
   const Spectrum* shape = nullptr;
+  const Spectrum* fogColour = nullptr;
   withWavelengthCount(opt_.wavelengths, [&](auto n) {
     if (opt_.integrators) {
       IntegratorChoice<n> given;
@@ -146,11 +149,14 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
     auto& c = integrators_->choice.emplace<IntegratorChoice<n>>(chooseIntegrator<n>(scene_, *geometry_, opt_.skip));
     if (c.reduced) shape = &c.reduced->shape();
     if (c.surface) shape = &c.surface->shape();
+    if (c.surfaceFog) fogColour = &c.surfaceFog->color;
   });
-  if (shape) {
-    const Imath::V3d xyz = CmfLookup(opt_.observer).integral(*shape);
-    separableXyz_ = Imath::V3f(static_cast<float>(xyz.x), static_cast<float>(xyz.y), static_cast<float>(xyz.z));
-  }
+  auto exactColour = [&](const Spectrum& s) {
+    const Imath::V3d xyz = CmfLookup(opt_.observer).integral(s);
+    return Imath::V3f(static_cast<float>(xyz.x), static_cast<float>(xyz.y), static_cast<float>(xyz.z));
+  };
+  if (shape) separableXyz_ = exactColour(*shape);
+  if (fogColour) surfaceFogXyz_ = exactColour(*fogColour);
 }
 
 Renderer::~Renderer() = default;
@@ -241,12 +247,22 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         const Hit* firstHit = nullptr;
         if (surface) {
           if (geometry_->intersect(ray, first)) firstHit = &first;
-          if (firstHit && first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)]) one = surface;
+          // A flat material, or nothing at all (black, or the fog's colour alone).
+          if (!firstHit || (first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)])) one = surface;
         }
         if (one) {
           const float L1 = surface ? one->L1From(ray, firstHit, w, sampler, counters) : one->L1(ray, w, sampler, counters);
-          if (bins) prep = film.prepare(one->shape().sample(w) * L1, w);  // the bins take the samples
-          prep.xyz = *separableXyz_ * L1;
+          // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
+          const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
+          const float k = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
+                              : 1.0f;
+          if (bins) {  // the bins take the samples
+            SampledSpectrum<N> L = one->shape().sample(w) * (k * L1);
+            if (fog) L += fog->color.sample(w) * (1.0f - k);
+            prep = film.prepare(L, w);
+          }
+          prep.xyz = *separableXyz_ * (k * L1);
+          if (fog) prep.xyz += *surfaceFogXyz_ * (1.0f - k);
         } else {
           prep = film.prepare(surface ? integrator.LiFrom(ray, firstHit, w, sampler, counters)
                                       : integrator.Li(ray, w, sampler, counters),

@@ -120,6 +120,7 @@ class Renderer {
   // A spectrally separable scene (IntegratorChoice::reduced, or ::surface on its flat surfaces): ∫S·cmf dλ of its emission shape S,
   // the exact colour of a sample per unit of its radiance L₁; computed once.
   std::optional<Imath::V3f> separableXyz_;
+  std::optional<Imath::V3f> surfaceFogXyz_;  // ∫I_N·cmf dλ of IntegratorChoice::surfaceFog's colour
   RenderStats stats_;
 };
 

@@ -146,7 +146,10 @@ std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string
   };
   if (scene.render.algorithm != GlobalAlgorithm::Local) return fail("only the local algorithm shades a pixel from one surface");
   if (sceneTransmits(scene)) return fail("light passes through surfaces: a pixel sees more than one");
-  SurfaceReduction r{Spectrum::constant(1.0f), scene, {}, {}};
+  SurfaceReduction r{Spectrum::constant(1.0f), scene, {}, {}, {}};
+  // The fog is blended by the renderer (SurfaceReduction::fog): its colour is not emission here.
+  if (r.scene.fog && fogIsActive(*r.scene.fog)) r.fog = r.scene.fog;
+  r.scene.fog.reset();
   if (std::string why = reduceEmission(r.scene, &r.shape); !why.empty()) return fail(std::move(why));
   std::vector<char> flatMaterial;
   for (Material& m : r.scene.materials) {
@@ -232,8 +235,9 @@ SceneAnalysis analyseScene(const Scene& scene) {
   } else if (const auto surf = surfaceReduction(scene)) {
     a.notSeparable = why;
     a.skips.push_back(fmt::format("wavelengths: shaded at 1 instead of {} where a camera ray meets {} (constant reflectances "
-                                  "under emission c·S(λ), S = {}: those pixels' colour is exact); the rest all {} ({})",
+                                  "under emission c·S(λ), S = {}{}: those pixels' colour is exact); the rest all {} ({})",
                                   scene.render.wavelengths, fmt::join(surf->flatMaterials, ", "), surf->shape.describe(),
+                                  surf->fog ? ", the fog blended with its exact colour; also where it meets nothing" : "",
                                   scene.render.wavelengths, why));
   } else {
     a.notSeparable = why;

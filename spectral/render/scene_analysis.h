@@ -25,7 +25,9 @@
 //    emission is c·S(λ) (the rule above) and that surface's material has only constant
 //    reflectances, the sample is L₁·S(λ) exactly as in a separable scene, and is shaded at one
 //    wavelength with its exact colour; samples on other materials keep all N. (The colour noise
-//    of a grey floor under D65 beside a coloured object goes; surfaceReduction.)
+//    of a grey floor under D65 beside a coloured object goes; surfaceReduction.) Fog is linear
+//    in its colour with a weight that does not depend on λ, so it is blended into that exact
+//    colour whatever its colour's spectrum; camera rays that meet nothing are exact too.
 #pragma once
 #include <optional>
 #include <string>
@@ -73,6 +75,10 @@ struct SurfaceReduction {
   Scene scene;
   std::vector<char> flatShape;             // by Scene::shapes index: 1 when its material reduces
   std::vector<std::string> flatMaterials;  // their names
+  // The scene's fog, taken out of `scene` (its colour need not be c·S(λ)): such a sample is
+  // k·L₁·S(λ) + (1 − k)·I_N(λ), k the fog weight at the hit's distance, and its exact colour
+  // k·L₁·∫S·cmf + (1 − k)·∫I_N·cmf. A camera ray that meets nothing is (1 − k_min)·I_N(λ).
+  std::optional<Fog> fog;
 };
 std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string* whyNot = nullptr);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "spectral/color/colorimetry.h"
+#include "spectral/render/camera.h"
+#include "spectral/render/embree_scene.h"
 #include "spectral/render/renderer.h"
 #include "spectral/render/scene_analysis.h"
 #include "tests/support/scene_builder.h"
@@ -237,4 +239,69 @@ TEST(Skip, SurfacesWithConstantReflectancesGetTheirExactColour) {
   EXPECT_NEAR(c.x, d.x, 1e-5 * d.x);
   EXPECT_LT(a.rays.shadedWavelengths, b.rays.shadedWavelengths);  // the floor shaded at 1 wavelength
   EXPECT_EQ(a.rays.shadingPoints, b.rays.shadingPoints);
+}
+
+// Fog whose colour is not a multiple of the light's spectrum (a bluish 9000 K blackbody against
+// the 3200 K light): the per-surface reduction blends it into the floor's exact colour. At the
+// pixel centres, 2 samples with the reduction give what 256 evenly spaced samples of all 8
+// wavelengths converge to; without it 2 samples miss by far more; camera rays that meet nothing
+// are exactly (1 − k_min)·∫I_N·cmf.
+TEST(Skip, FogIsBlendedIntoTheExactColourOfFlatSurfaces) {
+  Scene s = greyFloorScene();
+  Fog fog;
+  fog.color = Spectrum::blackbody(9000).scaled(3e-6f);
+  fog.nearDistance = 2.0f;
+  fog.farDistance = 12.0f;
+  fog.kMin = 0.3f;
+  fog.kMax = 1.0f;
+  s.fog = fog;
+  std::string why;
+  const auto red = surfaceReduction(s, &why);
+  ASSERT_TRUE(red) << why;
+  ASSERT_TRUE(red->fog);
+  EXPECT_FALSE(red->scene.fog);  // the reduced scene is shaded without it
+  auto centres = [&](const SkipOptions& skip, int spp, WavelengthSampling sampling) {
+    RenderOptions o;
+    o.progress = false;
+    o.spp = spp;
+    o.threads = 2;
+    o.skip = skip;
+    o.pixelSampling = PixelSampling::Center;
+    o.sampling = sampling;
+    Renderer r(s, o);
+    return r.render();
+  };
+  SkipOptions on = none();
+  on.reduceWavelengths = true;
+  const Film a = centres(on, 2, WavelengthSampling::Visible), b = centres(none(), 2, WavelengthSampling::Visible),
+             ref = centres(none(), 256, WavelengthSampling::Even);
+  const Imath::V3d sky = emissionToXyz(fog.color) * (1.0 - fog.kMin);
+  const PinholeCamera cam(s.camera);
+  const EmbreeScene geo(s);
+  int skyPixels = 0, floorPixels = 0;
+  double worstOn = 0.0, worstOff = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      Hit h;
+      const bool hit = geo.intersect(cam.generateRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f), h);
+      const Imath::V3d p = a.pixelXyz(x, y), q = b.pixelXyz(x, y), r = ref.pixelXyz(x, y);
+      if (!hit) {
+        ++skyPixels;
+        // 1e-4: the film's 1 nm CMF table (CmfLookup::integral) against colorimetry's own
+        // integration of the same spectrum, which differ by 2e-5 of Y here.
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], sky[c], 1e-4 * sky.y) << x << "," << y;
+      } else if (h.shape == 1) {  // the floor
+        ++floorPixels;
+        for (int c = 0; c < 3; ++c) {
+          worstOn = std::max(worstOn, std::fabs(p[c] - r[c]) / r.y);
+          worstOff = std::max(worstOff, std::fabs(q[c] - r[c]) / r.y);
+        }
+      }
+    }
+  EXPECT_GT(floorPixels, 100);
+  EXPECT_GT(skyPixels, 0) << "the camera must see past the scene";
+  // 2048 evenly spaced wavelengths of a smooth integrand: the reference is good to ~1e-4; the
+  // exact colours agree with it within 1e-3 of the pixel's Y, the 2-sample estimate misses by 10×.
+  EXPECT_LT(worstOn, 1e-3);
+  EXPECT_GT(worstOff, 1e-2);
 }
