@@ -81,6 +81,20 @@ Run runRepeated(const std::vector<std::string>& argv, const fs::path& work, cons
   return {median(process), median(render)};
 }
 
+// A point's names and times; its errors are the caller's.
+BenchPoint timedPoint(const std::string& renderer, const std::string& series, const std::string& setting, double cost, const Run& run,
+                      int repeats) {
+  BenchPoint p;
+  p.renderer = renderer;
+  p.series = series;
+  p.setting = setting;
+  p.cost = cost;
+  p.processSeconds = run.process;
+  p.renderSeconds = run.render;
+  p.repeats = repeats;
+  return p;
+}
+
 BenchError errorOf(const RgbImage& test, const RgbImage& reference, const std::string& colorSpace) {
   CompareOptions o;
   o.colorSpace = colorSpace;
@@ -218,14 +232,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
   auto ourPoint = [&](const std::string& renderer, const std::string& seriesName, const std::string& setting, double cost,
                       const std::vector<std::string>& argv, const std::string& image) {
     const Run run = runRepeated(argv, j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, false);
-    BenchPoint p;
-    p.renderer = renderer;
-    p.series = seriesName;
-    p.setting = setting;
-    p.cost = cost;
-    p.processSeconds = run.process;
-    p.renderSeconds = run.render;
-    p.repeats = opt.repeats;
+    BenchPoint p = timedPoint(renderer, seriesName, setting, cost, run, opt.repeats);
     p.own = p.ours = errorOf(readRgbImage((j.work / image).string()), oursRef, cs);
     r.points.push_back(p);
     if (!opt.quiet) std::printf("  %-26s %-22s %8.3f s  mean ΔE00 %.4f\n", stem.c_str(), p.setting.c_str(), p.processSeconds, p.own.mean);
@@ -290,14 +297,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
                         const std::string& image, const Scene& sc) {
       const Run run = runRepeated(povArgv(j, sc, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
       const RgbImage img = readRgbImage((j.work / image).string());
-      BenchPoint p;
-      p.renderer = "POV-Ray";
-      p.series = series;
-      p.setting = setting;
-      p.cost = cost;
-      p.processSeconds = run.process;
-      p.renderSeconds = run.render;
-      p.repeats = opt.repeats;
+      BenchPoint p = timedPoint("POV-Ray", series, setting, cost, run, opt.repeats);
       p.own = errorOf(img, povRef, cs);
       p.ours = errorOf(img, oursRef, cs);
       r.points.push_back(p);
