@@ -81,7 +81,10 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
     ASSERT_EQ(rows[i].size(), 13u);
     EXPECT_EQ(rows[i][0], i <= 3 ? "ours" : i <= 6 ? "ours, skips off" : "POV-Ray");
     EXPECT_GT(std::stod(rows[i][4]), 0.0);                    // process time
-    EXPECT_GT(std::stod(rows[i][5]), 0.0);                    // render alone
+    // Render alone: POV-Ray prints its times in milliseconds, and a 32 × 24 frame at one sample
+    // can take 0.000 of them; ours is timed in the process.
+    if (rows[i][0] == "POV-Ray") EXPECT_GE(std::stod(rows[i][5]), 0.0);
+    else EXPECT_GT(std::stod(rows[i][5]), 0.0);
     EXPECT_LE(std::stod(rows[i][5]), std::stod(rows[i][4]));  // … inside the process
     EXPECT_GE(std::stod(rows[i][7]), 0.0);                    // mean ΔE00 against its own converged render
   }
