@@ -173,7 +173,9 @@ void checkRun(const ProcessResult& pr, const std::filesystem::path& scenePath, c
     throw std::runtime_error(fmt::format("{}: {} ({}) exited with status 0 but produced no image: expected '{}'", scene, who, program,
                                          image.string()));
   if (pr.exitCode != 0)
-    throw std::runtime_error(fmt::format("{}: {} failed (exit {}):\n{}", scene, who, pr.exitCode,
+    throw std::runtime_error(fmt::format("{}: {} failed ({}):\n{}", scene, who,
+                                         pr.signal ? fmt::format("ended by signal {} ({})", pr.signal, strsignal(pr.signal))
+                                                   : fmt::format("exit {}", pr.exitCode),
                                          pr.output.size() > 4000 ? pr.output.substr(pr.output.size() - 4000) : pr.output));
 }
 
