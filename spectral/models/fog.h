@@ -22,8 +22,10 @@ inline float fogWeight(const Fog& f, float l) {
   return f.kMin + (f.kMax - f.kMin) * (f.farDistance - l) / (f.farDistance - f.nearDistance);
 }
 
-template <int N>
-SampledSpectrum<N> applyFog(const SampledSpectrum<N>& Io, const SampledSpectrum<N>& IN, float k) {
+// Colour: a SampledSpectrum<N>, or an exact XYZ (the per-surface reduction blends the fog into
+// a sample's exact colour, renderer.cpp): the law is linear, so it holds for either.
+template <class Colour>
+Colour applyFog(const Colour& Io, const Colour& IN, float k) {
   return Io * k + IN * (1.0f - k);
 }
 

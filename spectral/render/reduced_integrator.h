@@ -27,24 +27,26 @@ class ReducedIntegrator : public Integrator<N> {
   // renderer gives the film its exact colour L₁·∫S·cmf dλ (CmfLookup::integral), so a separable
   // scene has no colour noise from the wavelength sampling.
   float L1(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler, RayCounters& counters) const {
-    SampledWavelengths<1> w1;
-    w1.lambda[0] = w.lambda[0];
-    w1.pdf[0] = w.pdf[0];
-    return inner_->Li(ray, w1, sampler, counters)[0];
+    return inner_->Li(ray, hero(w), sampler, counters)[0];
   }
   // The same with the ray's closest hit already found (Integrator::LiFrom).
   float L1From(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                RayCounters& counters) const {
-    SampledWavelengths<1> w1;
-    w1.lambda[0] = w.lambda[0];
-    w1.pdf[0] = w.pdf[0];
-    return inner_->LiFrom(ray, first, w1, sampler, counters)[0];
+    return inner_->LiFrom(ray, first, hero(w), sampler, counters)[0];
   }
   const Spectrum& shape() const { return shape_; }
 
   const Scene& reducedScene() const { return *reduced_; }
 
  private:
+  // The one wavelength the reduced scene is shaded at: the hero λ₀ with its pdf.
+  static SampledWavelengths<1> hero(const SampledWavelengths<N>& w) {
+    SampledWavelengths<1> w1;
+    w1.lambda[0] = w.lambda[0];
+    w1.pdf[0] = w.pdf[0];
+    return w1;
+  }
+
   std::unique_ptr<Scene> reduced_;
   Spectrum shape_;
   std::unique_ptr<Integrator<1>> inner_;

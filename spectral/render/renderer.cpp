@@ -257,12 +257,11 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           const float k = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
                               : 1.0f;
           if (bins) {  // the bins take the samples
-            SampledSpectrum<N> L = one->shape().sample(w) * (k * L1);
-            if (fog) L += fog->color.sample(w) * (1.0f - k);
-            prep = film.prepare(L, w);
+            const SampledSpectrum<N> L = one->shape().sample(w) * L1;
+            prep = film.prepare(fog ? applyFog(L, fog->color.sample(w), k) : L, w);
           }
-          prep.xyz = *separableXyz_ * (k * L1);
-          if (fog) prep.xyz += *surfaceFogXyz_ * (1.0f - k);
+          const Imath::V3f xyz = *separableXyz_ * L1;
+          prep.xyz = fog ? applyFog(xyz, *surfaceFogXyz_, k) : xyz;
         } else {
           prep = film.prepare(surface ? integrator.LiFrom(ray, firstHit, w, sampler, counters)
                                       : integrator.Li(ray, w, sampler, counters),
