@@ -137,6 +137,38 @@ float Spectrum::evalUnscaled(float lambda) const {
   return 0.0f;
 }
 
+void Spectrum::evalMany(const float* lambda, float* out, int n) const {
+  switch (kind_) {
+    case Kind::Constant:
+      for (int i = 0; i < n; ++i) out[i] = constant_ * scale_;
+      return;
+    case Kind::Table:
+      for (int i = 0; i < n; ++i) out[i] = scale_ * table_->eval(lambda[i]);
+      return;
+    case Kind::Blackbody: {
+      const std::vector<float>& g = *planckGrid_;
+      for (int i = 0; i < n; ++i) {
+        const float l = lambda[i];
+        if (!(l >= kLambdaMin && l <= kLambdaMax)) {
+          out[i] = scale_ * static_cast<float>(planck(l, temperature_));
+          continue;
+        }
+        const float x = (l - kLambdaMin) * (1.0f / kPlanckStep);
+        const size_t k = std::min(static_cast<size_t>(x), g.size() - 2);
+        const float t = x - static_cast<float>(k);
+        out[i] = scale_ * (g[k] + t * (g[k + 1] - g[k]));
+      }
+      return;
+    }
+    case Kind::Sigmoid:
+      for (int i = 0; i < n; ++i) out[i] = poly_.eval(lambda[i]);
+      if (table_)
+        for (int i = 0; i < n; ++i) out[i] *= table_->eval(lambda[i]);
+      for (int i = 0; i < n; ++i) out[i] *= scale_;
+      return;
+  }
+}
+
 float Spectrum::maxValue() const {
   if (kind_ == Kind::Constant) return constantValue();
   float m = -INFINITY;

@@ -64,11 +64,13 @@ class Spectrum {
 
   template <int N>
   SampledSpectrum<N> sample(const SampledWavelengths<N>& w) const {
-    SampledSpectrum<N> s;
     if (kind_ == Kind::Constant) return SampledSpectrum<N>(constant_ * scale_);
-    for (int i = 0; i < N; ++i) s[i] = (*this)(w.lambda[i]);
-    return s;
+    std::array<float, N> v;
+    evalMany(w.lambda.data(), v.data(), N);
+    return SampledSpectrum<N>(v);
   }
+  // out[i] = (*this)(lambda[i]) for i < n: the kind dispatched once for all n.
+  void evalMany(const float* lambda, float* out, int n) const;
 
   // Largest value over the visible range (sampled at 1 nm, and at table knots).
   float maxValue() const;

@@ -52,14 +52,22 @@ inline const Table& table() {
   }();
   return t;
 }
-// λ for u in [0, 1), and its density in *density.
-inline float sample(float u, float* density = nullptr) {
-  const Table& t = table();
+// λ for u in [0, 1) from table t, and its density in density. No branch: the renderer draws N
+// of these per sample, with u spread over [0, 1) (a mispredicted branch costs more than the look-up).
+inline float sampleFrom(const Table& t, float u, float& density) {
   const float x = u * kKnots;
-  const int k = std::min(static_cast<int>(x), kKnots - 1);
+  const int i = static_cast<int>(x);
+  const int k = i < kKnots - 1 ? i : kKnots - 1;
   const float f = x - static_cast<float>(k);
-  if (density) *density = t.pdf[k];
-  return std::min(t.lambda[k] + f * (t.lambda[k + 1] - t.lambda[k]), kLambdaMax);
+  density = t.pdf[k];
+  const float l = t.lambda[k] + f * (t.lambda[k + 1] - t.lambda[k]);
+  return l < kLambdaMax ? l : kLambdaMax;
+}
+inline float sample(float u, float* density = nullptr) {
+  float d;
+  const float l = sampleFrom(table(), u, d);
+  if (density) *density = d;
+  return l;
 }
 // The density of the samples at λ (the segment's).
 inline float pdf(float lambda) {
@@ -86,23 +94,23 @@ struct SampledWavelengths {
 
   // Hero-wavelength stratification: one draw u in [0,1); wavelength i sits at u + i/N (mod 1)
   // in the sampling domain, so the N values are evenly rotated through the range.
+  // The i-th rotated draw, u + i/N wrapped into [0, 1) without a branch.
+  static float rotated(float u, int i) {
+    const float ui = u + static_cast<float>(i) / N;
+    return ui - static_cast<float>(ui >= 1.0f);
+  }
   static SampledWavelengths sampleUniform(float u) {
     SampledWavelengths w;
     for (int i = 0; i < N; ++i) {
-      float ui = u + static_cast<float>(i) / N;
-      if (ui >= 1.0f) ui -= 1.0f;
-      w.lambda[i] = kLambdaMin + ui * kLambdaRange;
+      w.lambda[i] = kLambdaMin + rotated(u, i) * kLambdaRange;
       w.pdf[i] = 1.0f / kLambdaRange;
     }
     return w;
   }
   static SampledWavelengths sampleVisible(float u) {
     SampledWavelengths w;
-    for (int i = 0; i < N; ++i) {
-      float ui = u + static_cast<float>(i) / N;
-      if (ui >= 1.0f) ui -= 1.0f;
-      w.lambda[i] = visible_pdf::sample(ui, &w.pdf[i]);
-    }
+    const visible_pdf::Table& t = visible_pdf::table();
+    for (int i = 0; i < N; ++i) w.lambda[i] = visible_pdf::sampleFrom(t, rotated(u, i), w.pdf[i]);
     return w;
   }
   // Deterministic evenly spaced set: with offset = (s + 0.5)/S over S samples per pixel, all N·S

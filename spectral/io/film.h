@@ -75,7 +75,7 @@ class Film {
     // L/pdf per wavelength; terminated wavelengths (pdf 0) give 0 whatever L holds. (Scalar code:
     // the CMF look-ups are gathers, and g++ 12 does not vectorise this division once inlined.)
     std::array<float, N> v;
-    for (int i = 0; i < N; ++i) v[i] = saturate(w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f);
+    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
     Imath::V3f xyz(0.0f);
     for (int i = 0; i < N; ++i) xyz += cmf_(w.lambda[i]) * v[i];  // table look-ups: scalar
     if (opt_.spectralBins > 0) {
@@ -98,11 +98,12 @@ class Film {
   template <int N>
   Prepared<N> prepare(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) const {
     Prepared<N> s;
+    std::array<float, N> v;
+    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
     for (int i = 0; i < N; ++i) {
-      const float v = saturate(w.pdf[i] != 0.0f ? L[i] / w.pdf[i] : 0.0f);
-      s.xyz += cmf_(w.lambda[i]) * v;
+      s.xyz += cmf_(w.lambda[i]) * v[i];
       s.lambda[i] = w.lambda[i];
-      s.value[i] = v / N;
+      s.value[i] = v[i] / N;
     }
     s.xyz /= static_cast<float>(N);
     return s;
@@ -156,8 +157,15 @@ class Film {
 
  private:
   // ±∞ → ±FLT_MAX; NaN stays NaN (std::clamp compares false both ways).
-  static float saturate(float v) {
-    return std::clamp(v, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+  // saturate(L / pdf), 0 where pdf = 0 (a terminated wavelength) whatever L holds; written as
+  // selects so that it compiles without branches (N of these per sample).
+  static float quotient(float L, float pdf) {
+    constexpr float kMax = std::numeric_limits<float>::max();
+    const bool live = pdf != 0.0f;
+    float q = L / (live ? pdf : 1.0f);
+    q = q > kMax ? kMax : q;
+    q = q < -kMax ? -kMax : q;  // NaN passes both: a NaN in L stays NaN
+    return live ? q : 0.0f;
   }
   void addToBin(size_t p, float lambda, float value);
   // x: a sample's (1/N)·Σ L·cmf/pdf, before its weight.

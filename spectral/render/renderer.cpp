@@ -214,9 +214,12 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const bool bins = film.options().spectralBins > 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      // Which stratum the first sample takes: a pure hash of the pixel, as everything else.
+      // Which stratum the first sample takes: a pure hash of the pixel, as everything else
+      // (not needed at pixel centres; the modulo is a 64-bit division).
       const std::uint64_t rotation =
-          Sampler::mix(opt_.seed ^ 0xA5A5A5A5u ^ (static_cast<std::uint64_t>(x) << 32 | static_cast<std::uint32_t>(y))) % spp;
+          opt_.pixelSampling == PixelSampling::Center
+              ? 0
+              : Sampler::mix(opt_.seed ^ 0xA5A5A5A5u ^ (static_cast<std::uint64_t>(x) << 32 | static_cast<std::uint32_t>(y))) % spp;
       for (int s = 0; s < opt_.spp; ++s) {
         Sampler sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
                         static_cast<std::uint32_t>(s));
