@@ -76,17 +76,70 @@ inline unsigned rawEmbreePass(RTCScene scene, const std::vector<Ray>& rays) {
   return hits;
 }
 
-// Raw Embree seconds per camera ray of the renderer's scene: the best of `passes` timed passes.
-inline double rawSecondsPerRay(const Renderer& r, int passes) {
+// The two Embree queries a lit pixel needs and nothing else: rtcIntersect1 of the camera ray and,
+// on a hit, rtcOccluded1 of the shadow ray from the hit point to a point light at `light`.
+// Returns the count of lit hits (to be kept alive). The floor of any renderer that shades
+// with shadows one ray at a time: its ratio to rawEmbreePass bounds the renderer's.
+inline unsigned rawEmbreeShadowPass(RTCScene scene, const std::vector<Ray>& rays, const Imath::V3f& light) {
+  unsigned lit = 0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (const Ray& r : rays) {
+    RTCRayHit rh;
+    rh.ray.org_x = r.origin.x;
+    rh.ray.org_y = r.origin.y;
+    rh.ray.org_z = r.origin.z;
+    rh.ray.tnear = r.tmin;
+    rh.ray.dir_x = r.dir.x;
+    rh.ray.dir_y = r.dir.y;
+    rh.ray.dir_z = r.dir.z;
+    rh.ray.time = 0;
+    rh.ray.tfar = r.tmax;
+    rh.ray.mask = ~0u;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    const Imath::V3f p = r.origin + r.dir * rh.ray.tfar;
+    const Imath::V3f d = light - p;  // unnormalised: the light sits at t = 1
+    RTCRay s;
+    s.org_x = p.x;
+    s.org_y = p.y;
+    s.org_z = p.z;
+    s.tnear = 1e-4f;
+    s.dir_x = d.x;
+    s.dir_y = d.y;
+    s.dir_z = d.z;
+    s.time = 0;
+    s.tfar = 1.0f - 1e-4f;
+    s.mask = ~0u;
+    s.id = 0;
+    s.flags = 0;
+    rtcOccluded1(scene, &ctx, &s);
+    lit += s.tfar >= 0.0f;  // Embree sets tfar to -inf when occluded
+  }
+  return lit;
+}
+
+// Seconds per camera ray of a pass over the renderer's camera rays: the best of `passes`.
+template <class Pass>
+double bestSecondsPerRay(const Renderer& r, int passes, Pass pass) {
   const auto rays = primaryRays(r.camera());
   double best = 1e30;
   for (int rep = 0; rep < passes; ++rep) {
     const double t0 = threadSeconds();
-    unsigned hits = rawEmbreePass(r.geometry().handle(), rays);
-    benchmark::DoNotOptimize(hits);
+    unsigned n = pass(r.geometry().handle(), rays);
+    benchmark::DoNotOptimize(n);
     best = std::min(best, threadSeconds() - t0);
   }
   return best / static_cast<double>(rays.size());
+}
+
+// Raw Embree seconds per camera ray of the renderer's scene: the best of `passes` timed passes.
+inline double rawSecondsPerRay(const Renderer& r, int passes) {
+  return bestSecondsPerRay(r, passes, [](RTCScene s, const std::vector<Ray>& rays) { return rawEmbreePass(s, rays); });
 }
 
 }  // namespace spectral::bench

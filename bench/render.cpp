@@ -3,7 +3,9 @@
 // scene and the same rays. Single-threaded so the ratio compares like with like; one
 // multi-threaded full render per N for the absolute figure.
 //
-//   build/bin/bench_render            (counters: items_per_second = rays/s, vs_embree = ratio)
+//   build/bin/bench_render            (counters: items_per_second = rays/s, vs_embree = ratio to
+//                                      raw rtcIntersect1, vs_floor = ratio to raw rtcIntersect1 +
+//                                      rtcOccluded1 of the shadow ray)
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -33,6 +35,19 @@ double rawSecondsPerRay() {
   return v;
 }
 
+// The point light of the bench scene (its second light).
+Imath::V3f benchLight() { return std::get<PointLight>(benchScene().lights[1].params).position; }
+
+// The floor: raw rtcIntersect1 and, on a hit, rtcOccluded1 towards the point light, seconds per
+// camera ray (best of several passes).
+double floorSecondsPerRay() {
+  static const double v = bench::bestSecondsPerRay(Renderer(benchScene(), primaryOptions(4)), 30,
+                                                   [](RTCScene s, const std::vector<Ray>& rays) {
+                                                     return bench::rawEmbreeShadowPass(s, rays, benchLight());
+                                                   });
+  return v;
+}
+
 void BM_EmbreeRawIntersect1(benchmark::State& state) {
   const Renderer r(benchScene(), primaryOptions(4));
   const auto rays = primaryRays(r.camera());
@@ -40,6 +55,18 @@ void BM_EmbreeRawIntersect1(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(rays.size()));
 }
 BENCHMARK(BM_EmbreeRawIntersect1)->Unit(benchmark::kMillisecond);
+
+// Raw rtcIntersect1 plus rtcOccluded1 of the shadow ray on every hit: the two queries every
+// lit pixel of the renderer makes, with no shading. floor_vs_embree = raw ÷ this: the ratio a
+// one-ray-at-a-time renderer could reach if its shading, sampling and film cost nothing.
+void BM_EmbreeRawIntersectAndShadow(benchmark::State& state) {
+  const Renderer r(benchScene(), primaryOptions(4));
+  const auto rays = primaryRays(r.camera());
+  for (auto _ : state) benchmark::DoNotOptimize(bench::rawEmbreeShadowPass(r.geometry().handle(), rays, benchLight()));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rays.size()));
+  state.counters["floor_vs_embree"] = rawSecondsPerRay() / floorSecondsPerRay();
+}
+BENCHMARK(BM_EmbreeRawIntersectAndShadow)->Unit(benchmark::kMillisecond);
 
 // Our wrapper: rtcIntersect1 plus the exact hit point and normals.
 void BM_EmbreeSceneIntersect(benchmark::State& state) {
@@ -61,6 +88,7 @@ void timeRenderer(benchmark::State& state, const Scene& scene, const RenderOptio
   state.SetItemsProcessed(state.iterations() * rays);
   const double perRay = seconds / (static_cast<double>(state.iterations()) * rays);
   state.counters["vs_embree"] = rawSecondsPerRay() / perRay;  // renderer rays/s ÷ raw Embree rays/s
+  state.counters["vs_floor"] = floorSecondsPerRay() / perRay;  // ÷ the two raw queries' rays/s
   state.counters["ns_per_ray"] = perRay * 1e9;
 }
 

@@ -27,6 +27,7 @@
 #include "spectral/color/colorimetry.h"
 #include "spectral/core/elapsed.h"
 #include "spectral/io/atomic_write.h"
+#include "spectral/io/image_plugin.h"
 #include "spectral/mpi/distributed_render.h"
 #include "spectral/io/color_pipeline.h"
 #include "spectral/io/display_output.h"
@@ -206,7 +207,8 @@ int runRender(const RenderArgs& a) {
   std::optional<radiosity::RadiosityFrame> rad;
   if (scene.render.algorithm == GlobalAlgorithm::Radiosity) rad = radiosity::renderRadiosityFrame(scene, opt, loaded ? &*loaded : nullptr);
   const RenderedFrame frame = rad ? std::move(rad->frame) : renderFrameShared(scene, opt, group);
-  const double renderSeconds = secondsSince(loadStart) - pipelineSeconds;
+  // Neither the colour pipeline nor loading the image module (for a texture) is the render's.
+  const double renderSeconds = secondsSince(loadStart) - pipelineSeconds - imagePluginLoadSeconds();
   if (group.rank != 0) return 0;
   const Film& film = frame.film;
   if (group.distributed() && !a.quiet)
@@ -232,8 +234,9 @@ int runRender(const RenderArgs& a) {
                               "spectral/render/path_pixel_error.h)"}},
                 &outputs);
   outputs.commit();
-  // The render alone, as compare's reports count it: scene load, acceleration structure, any
-  // solve and the render; not the process's start-up, the colour pipeline or the image writes.
+  // The render alone, as compare's reports count it: scene load (textures decoded), acceleration
+  // structure, any solve and the render; not the process's start-up (nor the image module's
+  // dynamic linking when a texture first needs it), the colour pipeline or the image writes.
   if (a.printTime) std::printf("render time: %.6f s (scene load to film)\n", renderSeconds);
   if (frame.errors && !a.quiet) {
     std::fprintf(stderr, "standard error: mean relative %.3g %% (sum of sigma_Y / sum of Y over the image)%s\n",

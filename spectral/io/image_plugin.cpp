@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -41,18 +43,24 @@ ImagePlugin load() {
   return p;  // the module stays loaded until exit
 }
 
+std::atomic<double> loadSeconds{0.0};
+
 }  // namespace
+
+double imagePluginLoadSeconds() { return loadSeconds.load(); }
 
 const ImagePlugin& imagePlugin() {
   static std::once_flag once;
   static ImagePlugin plugin;
   static std::string error;
   std::call_once(once, [] {
+    const auto start = std::chrono::steady_clock::now();
     try {
       plugin = load();
     } catch (const std::exception& e) {
       error = e.what();
     }
+    loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   if (!plugin.read) throw std::runtime_error(error);
   return plugin;

@@ -13,4 +13,8 @@ struct ImagePlugin {
 
 const ImagePlugin& imagePlugin();
 
+// Wall seconds the first imagePlugin() spent loading the module (dynamic linking of OpenImageIO
+// and its libraries, about 0.35 s here: start-up, not rendering); 0 before it is loaded.
+double imagePluginLoadSeconds();
+
 }  // namespace spectral
