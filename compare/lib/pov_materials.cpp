@@ -165,6 +165,11 @@ std::string povShadowTwinModifiers() {
   return "texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n  no_image\n  no_reflection\n";
 }
 
+bool povRefracts(const spectral::Material& m, GlobalAlgorithm algo) {
+  const spectral::MaterialOptics& o = m.optics;
+  return o.transmits() && o.transparency == TransparencyMode::None && spectral::isGlobalAlgorithm(algo);
+}
+
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
                 const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images,
                 int dispersionSamples) {
@@ -174,7 +179,7 @@ PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const
   const bool global = spectral::isGlobalAlgorithm(algo);  // the raster algorithms are local
   const bool transmits = o.transmits();
   const bool mode = transmits && o.transparency != TransparencyMode::None;
-  const bool refracts = transmits && !mode && global;
+  const bool refracts = povRefracts(m, algo);
   PovLook look;
   Common c;
   c.ka = reflectanceRgb(m.ka, cs);

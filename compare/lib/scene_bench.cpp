@@ -10,6 +10,7 @@
 
 #include "bench_page.h"
 #include "image_metrics.h"
+#include "pov_materials.h"
 #include "pov_physical.h"
 #include "pov_times.h"
 #include "pov_translate.h"
@@ -148,11 +149,12 @@ RgbImage converged(const Job& j, const std::string& what, const std::vector<std:
   return img;
 }
 
-// A material with a wavelength-dependent index that some shape uses.
+// A material with a wavelength-dependent index that some shape uses and the POV-Ray translation
+// refracts through (dispersion bends nothing else there): the scenes that get a dispersion sweep.
 bool sceneDisperses(const Scene& scene) {
   for (const Shape& sh : scene.shapes) {
     const Material& m = scene.materials[static_cast<size_t>(sh.material)];
-    if (m.hasIor && m.ior.isDispersive()) return true;
+    if (m.hasIor && m.ior.isDispersive() && povRefracts(m, scene.render.algorithm)) return true;
   }
   return false;
 }
@@ -357,9 +359,13 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
                   opt.repeats),
       fmt::format("our converged reference: {} spp, {} wavelengths evenly spaced (sampling \"even\"), stratified pixel samples",
                   opt.referenceSpp, opt.referenceWavelengths),
-      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid); "
-      "dispersive interiors at dispersion_samples " + std::to_string(kConvergedDispersionSamples) +
-          "; for path and radiosity scenes its radiosity at count 1000, error_bound 0.3, pretrace_end 0.004, nearest_count 10, minimum_reuse 0.005",
+      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid)" +
+          std::string(sceneDisperses(scene) ? "; its refracting dispersive interiors at dispersion_samples " +
+                                                  std::to_string(kConvergedDispersionSamples)
+                                            : "") +
+          (isPhysicalAlgorithm(algo) ? "; its radiosity at count 1000, error_bound 0.3, pretrace_end 0.004, nearest_count 10, "
+                                       "minimum_reuse 0.005"
+                                     : ""),
       fmt::format("the depth sweep (global models: ours --max-depth at {} spp, POV-Ray max_trace_level at a 4×4 jittered grid) "
                   "and POV-Ray's dispersion_samples and radiosity sweeps (at the 4×4 grid) run below the scene's own settings",
                   opt.depthSpp),

@@ -172,6 +172,28 @@ TEST(CompareBench, SweepsTheRayTreeDepthAndPovRaysDispersionBands) {
   EXPECT_NE(page.find("dispersion_samples 64"), std::string::npos);  // its converged render's bands
 }
 
+// A dispersive index on a surface that only reflects (Hall's Fresnel term reads it): POV-Ray
+// refracts nothing there, so its dispersion bands change nothing and are not swept, and its
+// converged render takes no bands.
+TEST(CompareBench, ReflectingDispersiveSurfaceGetsNoDispersionSweep) {
+  const fs::path scene = kDir / "reflecting.json", out = kDir / "reflecting-out";
+  write(scene, R"({"camera": {"position": [0, 1.2, -5], "look_at": [0, 0.8, 0], "fov": 40, "resolution": [32, 24]},
+   "materials": {"coated": {"model": "phong", "ka": 0.05, "kd": 0.3, "ks": 0.5, "m": 60, "ior": "N-SF11"},
+                 "floor": {"model": "lambert", "ka": 0.3, "kd": 0.5}},
+   "lights": [{"type": "ambient", "Ea": 0.1}, {"type": "point", "position": [2, 4, -3], "I": 0.8}],
+   "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "coated"},
+               {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}],
+   "render": {"algorithm": "hall", "max_depth": 2, "wavelengths": 8, "spp": 4, "seed": 1}})");
+  const auto r = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() +
+                                            "' --spp 4 --pov-grid 2 --pov-adaptive 0.3 --repeats 1 --reference-spp 32 "
+                                            "--no-skip-series --depths 5 --pov-dispersion 2 8 -q");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string csv = read(out / "reflecting.bench.csv");
+  EXPECT_EQ(csv.find("dispersion_samples"), std::string::npos) << csv;
+  EXPECT_EQ(csvRows(csv).size(), 1u + 1u + 2u) << csv;  // header, ours 4 spp, POV-Ray +R2 and +AM2 0.3
+  EXPECT_EQ(read(out / "reflecting.bench.html").find("dispersion_samples 64"), std::string::npos);
+}
+
 // A radiosity scene: our element counts and our path tracer's spp, both against the path
 // tracer's converged render (POV-Ray is not run: the scene's reference is our ray tracer).
 TEST(CompareBench, SweepsRadiosityElementsBesideThePathTracer) {
