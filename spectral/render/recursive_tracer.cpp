@@ -42,15 +42,31 @@ SampledSpectrum<N> RecursiveTracer<N>::Li(const Ray& ray, const SampledWavelengt
 }
 
 template <int N>
+SampledSpectrum<N> RecursiveTracer<N>::LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w,
+                                              Sampler& sampler, RayCounters& counters) const {
+  Branch b;
+  b.wl = w;
+  const Arrival a = traceFrom(ray, first, b, sampler, counters);
+  return this->fog(a.L, a.distance, w, counters);
+}
+
+template <int N>
 typename RecursiveTracer<N>::Arrival RecursiveTracer<N>::trace(const Ray& ray, const Branch& b, Sampler& sampler,
                                                                RayCounters& counters) const {
+  Hit hit;
+  return traceFrom(ray, geometry_.intersect(ray, hit) ? &hit : nullptr, b, sampler, counters);
+}
+
+template <int N>
+typename RecursiveTracer<N>::Arrival RecursiveTracer<N>::traceFrom(const Ray& ray, const Hit* first, const Branch& b,
+                                                                   Sampler& sampler, RayCounters& counters) const {
   Arrival a;
   a.medium = b.media.top();
-  Hit hit;
-  if (!geometry_.intersect(ray, hit)) {
+  if (!first) {
     a.distance = std::numeric_limits<float>::infinity();
     return a;  // the background is black
   }
+  const Hit& hit = *first;
   a.distance = hit.t * ray.dir.length();
   SampledSpectrum<N> att(1.0f);
   if (a.medium >= 0 && scene_.materials[a.medium].optics.hasAbsorption())

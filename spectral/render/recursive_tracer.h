@@ -101,9 +101,13 @@ class RecursiveTracer : public SceneIntegrator<N> {
 
   SampledSpectrum<N> Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                         RayCounters& counters) const override;
+  SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
+                            RayCounters& counters) const override;
 
   // Radiance arriving along ray for branch b (the tree below it traced recursively).
   Arrival trace(const Ray& ray, const Branch& b, Sampler& sampler, RayCounters& counters) const;
+  // The same from the ray's closest hit, found already (nullptr: the ray meets nothing).
+  Arrival traceFrom(const Ray& ray, const Hit* hit, const Branch& b, Sampler& sampler, RayCounters& counters) const;
 
   // The transmitted branch of the tree alone at wavelength `lane`: from the ray, through every
   // transmitting surface it meets, refracted with that wavelength's n (total internal reflection

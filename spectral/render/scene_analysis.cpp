@@ -144,8 +144,14 @@ std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string
     if (whyNot) *whyNot = std::move(why);
     return std::nullopt;
   };
-  if (scene.render.algorithm != GlobalAlgorithm::Local) return fail("only the local algorithm shades a pixel from one surface");
-  if (sceneTransmits(scene)) return fail("light passes through surfaces: a pixel sees more than one");
+  // Whitted's and Hall's trees end at a surface that neither reflects (k_s = 0) nor transmits:
+  // a camera ray that meets one is shaded there alone, as in the local algorithm.
+  const GlobalAlgorithm algo = scene.render.algorithm;
+  const bool tree = algo == GlobalAlgorithm::Whitted || algo == GlobalAlgorithm::Hall;
+  if (algo != GlobalAlgorithm::Local && !tree)
+    return fail(fmt::format("the {} algorithm gathers a pixel's light from more than the surface its camera ray meets",
+                            globalAlgorithmName(algo)));
+  if (!tree && sceneTransmits(scene)) return fail("light passes through surfaces: a pixel sees more than one");
   SurfaceReduction r{Spectrum::constant(1.0f), scene, {}, {}, {}};
   // The fog is blended by the renderer (SurfaceReduction::fog): its colour is not emission here.
   if (r.scene.fog && fogIsActive(*r.scene.fog)) r.fog = r.scene.fog;
@@ -154,7 +160,7 @@ std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string
   std::vector<char> flatMaterial;
   for (Material& m : r.scene.materials) {
     Material reduced = m;
-    const bool flat = reduceMaterial(reduced).empty();
+    const bool flat = reduceMaterial(reduced).empty() && (!tree || (reduced.ks.isZero() && !reduced.optics.transmits()));
     if (flat) {
       m = std::move(reduced);
       r.flatMaterials.push_back(m.name);
@@ -162,7 +168,9 @@ std::optional<SurfaceReduction> surfaceReduction(const Scene& scene, std::string
     flatMaterial.push_back(flat ? 1 : 0);
   }
   for (const Shape& sh : scene.shapes) r.flatShape.push_back(flatMaterial.at(static_cast<size_t>(sh.material)));
-  if (r.flatMaterials.empty()) return fail("no material's reflectances are all constant");
+  if (r.flatMaterials.empty())
+    return fail(tree ? "no material that ends the ray tree (k_s = 0, no k_t) has only constant reflectances"
+                     : "no material's reflectances are all constant");
   if (whyNot) whyNot->clear();
   return r;
 }

@@ -21,7 +21,9 @@
 //    Scenes with smooth but non-constant reflectances keep all N wavelengths: no approximate
 //    reduction (e.g. by a bound on total variation) is made, as it would bias the colour.
 //  - wavelengths, per surface: in a scene of the local algorithm where light passes through no
-//    surface, a pixel sample's radiance comes from the one surface its camera ray meets. When all
+//    surface, a pixel sample's radiance comes from the one surface its camera ray meets; so it
+//    does under Whitted's and Hall's models where that surface neither reflects (k_s = 0) nor
+//    transmits (the tree ends there, its shadow rays see or do not see the light). When all
 //    emission is c·S(λ) (the rule above) and that surface's material has only constant
 //    reflectances, the sample is L₁·S(λ) exactly as in a separable scene, and is shaded at one
 //    wavelength with its exact colour; samples on other materials keep all N. (The colour noise
@@ -68,8 +70,9 @@ std::optional<SpectralReduction> spectralReduction(const Scene& scene, std::stri
 
 // The per-surface reduction (see above): S(λ), the scene with every emitted spectrum replaced by
 // its constant and the materials with constant reflectances made constants, and which shapes
-// have such a material. nullopt (the reason in *whyNot) for other algorithms, transmitting
-// scenes, emission that is not c·S(λ), or no such material.
+// have such a material (under Whitted and Hall: such a material with k_s = 0 and no k_t).
+// nullopt (the reason in *whyNot) for other algorithms, transmitting scenes of the local
+// algorithm, emission that is not c·S(λ), or no such material.
 struct SurfaceReduction {
   Spectrum shape;
   Scene scene;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "spectral/color/colorimetry.h"
+#include "spectral/color/ior_catalog.h"
 #include "spectral/render/camera.h"
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/renderer.h"
@@ -196,11 +197,21 @@ TEST(Skip, SurfaceReductionFindsTheGreySurfaces) {
   EXPECT_EQ(r->flatMaterials, (std::vector<std::string>{"floor"}));
   EXPECT_FALSE(analyseScene(s).separable);
   EXPECT_NE(formatAnalysis(s, analyseScene(s)).find("where a camera ray meets floor"), std::string::npos);
-  // Not when a pixel's light comes from more than one surface, or the emission has two shapes.
+  // Under Whitted's model the floor (k_s = 0) ends the tree too; the sphere (k_s 0.3) reflects.
   Scene whitted = s;
   whitted.render.algorithm = GlobalAlgorithm::Whitted;
+  const auto w = surfaceReduction(whitted, &why);
+  ASSERT_TRUE(w) << why;
+  EXPECT_EQ(w->flatShape, (std::vector<char>{0, 1}));
+  // A grey floor that reflects is not shaded from itself alone.
+  whitted.materials[1].ks = Spectrum::constant(0.2f);
   EXPECT_FALSE(surfaceReduction(whitted, &why));
-  EXPECT_NE(why.find("local algorithm"), std::string::npos) << why;
+  EXPECT_NE(why.find("ends the ray tree"), std::string::npos) << why;
+  // Not when a pixel's light comes from more than one surface, or the emission has two shapes.
+  Scene path = s;
+  path.render.algorithm = GlobalAlgorithm::Path;
+  EXPECT_FALSE(surfaceReduction(path, &why));
+  EXPECT_NE(why.find("gathers a pixel's light"), std::string::npos) << why;
   Scene twoShapes = s;
   twoShapes.lights[0].intensity = Spectrum::constant(0.05f);
   EXPECT_FALSE(surfaceReduction(twoShapes, &why));
@@ -305,3 +316,70 @@ TEST(Skip, FogIsBlendedIntoTheExactColourOfFlatSurfaces) {
   EXPECT_LT(worstOn, 1e-3);
   EXPECT_GT(worstOff, 1e-2);
 }
+
+// Whitted's and Hall's trees end at a grey floor with k_s = 0: beside a dispersive glass sphere
+// (split into one path per wavelength, so the scene is not separable), the floor's samples are
+// L₁·S(λ) and get their exact colour. At the pixel centres, 2 samples with the reduction give
+// what 256 evenly spaced samples of all 8 wavelengths converge to, within 1e-3 of Y (the
+// fog test's bound, above); without it they miss by more than 1e-2; the glass's own pixels are
+// the same estimate both ways.
+class SurfaceReductionTree : public ::testing::TestWithParam<GlobalAlgorithm> {};
+
+TEST_P(SurfaceReductionTree, FloorBesideDispersiveGlassGetsItsExactColour) {
+  Scene s = greyFloorScene();
+  s.render.algorithm = GetParam();
+  s.render.maxDepth = 4;
+  s.render.dispersion = DispersionMode::Split;
+  Material glass = build::glass(1.5f, 0.9f, 0.1f);
+  glass.ior = namedIor("N-SF11");
+  glass.m = 60;
+  s.materials[0] = glass;
+  std::string why;
+  const auto red = surfaceReduction(s, &why);
+  ASSERT_TRUE(red) << why;
+  EXPECT_EQ(red->flatShape, (std::vector<char>{0, 1}));
+  EXPECT_FALSE(spectralReduction(s));
+  auto centres = [&](const SkipOptions& skip, int spp, WavelengthSampling sampling) {
+    RenderOptions o;
+    o.progress = false;
+    o.spp = spp;
+    o.threads = 2;
+    o.skip = skip;
+    o.pixelSampling = PixelSampling::Center;
+    o.sampling = sampling;
+    Renderer r(s, o);
+    return r.render();
+  };
+  SkipOptions on = SkipOptions{}, off = SkipOptions{};  // every skip on, and the same without this one
+  off.reduceWavelengths = false;
+  const Film a = centres(on, 2, WavelengthSampling::Visible), b = centres(off, 2, WavelengthSampling::Visible),
+             ref = centres(off, 256, WavelengthSampling::Even);
+  const PinholeCamera cam(s.camera);
+  const EmbreeScene geo(s);
+  int floorPixels = 0, glassPixels = 0;
+  double worstOn = 0.0, worstOff = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      Hit h;
+      if (!geo.intersect(cam.generateRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f), h)) continue;
+      const Imath::V3d p = a.pixelXyz(x, y), q = b.pixelXyz(x, y), r = ref.pixelXyz(x, y);
+      if (h.shape == 1) {
+        ++floorPixels;
+        for (int c = 0; c < 3; ++c) {
+          worstOn = std::max(worstOn, std::fabs(p[c] - r[c]) / r.y);
+          worstOff = std::max(worstOff, std::fabs(q[c] - r[c]) / r.y);
+        }
+      } else {
+        ++glassPixels;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], q[c], 1e-5 * std::max(q.y, 1e-6)) << x << "," << y;
+      }
+    }
+  EXPECT_GT(floorPixels, 100);
+  EXPECT_GT(glassPixels, 50);
+  EXPECT_LT(worstOn, 1e-3);
+  EXPECT_GT(worstOff, 1e-2);
+}
+
+INSTANTIATE_TEST_SUITE_P(WhittedAndHall, SurfaceReductionTree,
+                         ::testing::Values(GlobalAlgorithm::Whitted, GlobalAlgorithm::Hall),
+                         [](const auto& info) { return std::string(globalAlgorithmName(info.param)); });
