@@ -26,6 +26,7 @@ struct BenchArgs {
   std::vector<std::string> povRadiosity;  // COUNT:ERROR_BOUND
   const CLI::Option* povRadiosityOption = nullptr;  // given: its points replace the default ones
   bool samplesOnly = false;  // no depth, dispersion_samples or radiosity sweeps
+  bool referencesOnly = false;  // the converged renders alone, cached for a later timed run
 };
 
 // "COUNT:ERROR_BOUND" of --pov-radiosity; throws CLI::ValidationError naming what is wrong.
@@ -55,10 +56,17 @@ int runBench(BenchArgs& a) {
     a.opt.povRadiosity.clear();
     for (const std::string& r : a.povRadiosity) a.opt.povRadiosity.push_back(parseRadiositySetting(r));
   }
-  if (a.samplesOnly) {
+  if (a.samplesOnly || a.referencesOnly) {
     a.opt.depths.clear();
     a.opt.povDispersion.clear();
     a.opt.povRadiosity.clear();
+  }
+  if (a.referencesOnly) {
+    a.opt.spp.clear();
+    a.opt.povGrid.clear();
+    a.opt.povAdaptive.clear();
+    a.opt.elements.clear();
+    a.opt.skipsSeries = false;
   }
   fs::create_directories(a.out);
   std::vector<SceneBenchResult> done;
@@ -143,6 +151,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--timeout", a->opt.timeoutSeconds, "seconds one run may take")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_flag("--samples-only", a->samplesOnly,
                 "sweep samples per pixel and antialiasing only (no depth, dispersion_samples or radiosity sweeps)");
+  cmd->add_flag("--references-only", a->referencesOnly,
+                "render and cache the converged renders only, no sweep (a later run on the same DIR reads them, so "
+                "that its timed points run on an otherwise idle machine)");
   cmd->add_flag("!--no-skip-series", a->opt.skipsSeries, "no series with every skip off (what the skips save and cost)");
   cmd->add_flag("-q,--quiet", a->opt.quiet, "print nothing");
   cmd->footer("Exit status: 0 every scene benched, 1 error (a scene failed: its row says why), 2 usage.");

@@ -194,6 +194,34 @@ TEST(CompareBench, ReflectingDispersiveSurfaceGetsNoDispersionSweep) {
   EXPECT_EQ(read(out / "reflecting.bench.html").find("dispersion_samples 64"), std::string::npos);
 }
 
+// --references-only fills the cache and times nothing; the sweep after it reads both renders.
+TEST(CompareBench, ReferencesOnlyCachesTheConvergedRendersForTheSweep) {
+  const fs::path scene = kDir / "refonly.json", out = kDir / "refonly-out";
+  write(scene, R"({"camera": {"position": [0, 1, -5], "look_at": [0, 1, 0], "fov": 40, "resolution": [24, 18]},
+   "materials": {"grey": {"model": "lambert", "ka": 0.2, "kd": 0.6}},
+   "lights": [{"type": "ambient", "Ea": 0.1}, {"type": "point", "position": [2, 4, -3], "I": 0.8}],
+   "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "grey"},
+               {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "grey"}],
+   "render": {"algorithm": "local", "wavelengths": 8, "spp": 4, "seed": 1}})");
+  const std::string common = " --reference-spp 16 --repeats 1 --no-skip-series -q";
+  const auto first = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() +
+                                                "' --references-only" + common);
+  ASSERT_EQ(first.status, 0) << first.out << first.err;
+  size_t cached = 0;
+  for (const auto& e : fs::directory_iterator(out / "cache")) cached += e.path().extension() == ".exr";
+  EXPECT_EQ(cached, 2u);  // ours and POV-Ray's
+  EXPECT_EQ(csvRows(read(out / "refonly.bench.csv")).size(), 1u);  // the header: no point was timed
+  const auto sweep = spectral::test::runProgram("'" + kCompare + "' bench '" + scene.string() + "' -o '" + out.string() +
+                                                "' --spp 2 --pov-grid 1 --pov-adaptive 0.3" + common);
+  ASSERT_EQ(sweep.status, 0) << sweep.out << sweep.err;
+  EXPECT_EQ(csvRows(read(out / "refonly.bench.csv")).size(), 1u + 1u + 2u);
+  const std::string page = read(out / "refonly.bench.html");
+  size_t hits = 0;
+  for (size_t at = page.find("converged render: cached"); at != std::string::npos; at = page.find("converged render: cached", at + 1))
+    ++hits;
+  EXPECT_EQ(hits, 2u) << "both converged renders read from the cache";
+}
+
 // A radiosity scene: our element counts and our path tracer's spp, both against the path
 // tracer's converged render (POV-Ray is not run: the scene's reference is our ray tracer).
 TEST(CompareBench, SweepsRadiosityElementsBesideThePathTracer) {
