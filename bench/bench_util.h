@@ -49,30 +49,42 @@ inline std::vector<Ray> primaryRays(const PinholeCamera& cam) {
   return rays;
 }
 
+// Embree's ray for origin o, direction d over [tnear, tfar].
+inline RTCRay embreeRay(const Imath::V3f& o, const Imath::V3f& d, float tnear, float tfar) {
+  RTCRay r;
+  r.org_x = o.x;
+  r.org_y = o.y;
+  r.org_z = o.z;
+  r.tnear = tnear;
+  r.dir_x = d.x;
+  r.dir_y = d.y;
+  r.dir_z = d.z;
+  r.time = 0;
+  r.tfar = tfar;
+  r.mask = ~0u;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
+// Raw rtcIntersect1 of r: true on a hit, its distance in *t.
+inline bool rawClosestHit(RTCScene scene, RTCIntersectContext& ctx, const Ray& r, float* t) {
+  RTCRayHit rh;
+  rh.ray = embreeRay(r.origin, r.dir, r.tmin, r.tmax);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &ctx, &rh);
+  *t = rh.ray.tfar;
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
 // One pass of raw rtcIntersect1 over the rays; returns the hit count (to be kept alive).
 inline unsigned rawEmbreePass(RTCScene scene, const std::vector<Ray>& rays) {
   unsigned hits = 0;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  for (const Ray& r : rays) {
-    RTCRayHit rh;
-    rh.ray.org_x = r.origin.x;
-    rh.ray.org_y = r.origin.y;
-    rh.ray.org_z = r.origin.z;
-    rh.ray.tnear = r.tmin;
-    rh.ray.dir_x = r.dir.x;
-    rh.ray.dir_y = r.dir.y;
-    rh.ray.dir_z = r.dir.z;
-    rh.ray.time = 0;
-    rh.ray.tfar = r.tmax;
-    rh.ray.mask = ~0u;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &ctx, &rh);
-    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-  }
+  float t;
+  for (const Ray& r : rays) hits += rawClosestHit(scene, ctx, r, &t);
   return hits;
 }
 
@@ -85,38 +97,11 @@ inline unsigned rawEmbreeShadowPass(RTCScene scene, const std::vector<Ray>& rays
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   for (const Ray& r : rays) {
-    RTCRayHit rh;
-    rh.ray.org_x = r.origin.x;
-    rh.ray.org_y = r.origin.y;
-    rh.ray.org_z = r.origin.z;
-    rh.ray.tnear = r.tmin;
-    rh.ray.dir_x = r.dir.x;
-    rh.ray.dir_y = r.dir.y;
-    rh.ray.dir_z = r.dir.z;
-    rh.ray.time = 0;
-    rh.ray.tfar = r.tmax;
-    rh.ray.mask = ~0u;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-    const Imath::V3f p = r.origin + r.dir * rh.ray.tfar;
-    const Imath::V3f d = light - p;  // unnormalised: the light sits at t = 1
-    RTCRay s;
-    s.org_x = p.x;
-    s.org_y = p.y;
-    s.org_z = p.z;
-    s.tnear = 1e-4f;
-    s.dir_x = d.x;
-    s.dir_y = d.y;
-    s.dir_z = d.z;
-    s.time = 0;
-    s.tfar = 1.0f - 1e-4f;
-    s.mask = ~0u;
-    s.id = 0;
-    s.flags = 0;
+    float t;
+    if (!rawClosestHit(scene, ctx, r, &t)) continue;
+    const Imath::V3f p = r.origin + r.dir * t;
+    // Unnormalised towards the light, which sits at t = 1.
+    RTCRay s = embreeRay(p, light - p, 1e-4f, 1.0f - 1e-4f);
     rtcOccluded1(scene, &ctx, &s);
     lit += s.tfar >= 0.0f;  // Embree sets tfar to -inf when occluded
   }

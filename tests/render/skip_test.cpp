@@ -45,6 +45,19 @@ double maxRelativeDifference(const Film& a, const Film& b) {
   return peak > 0.0 ? diff / peak : diff;
 }
 
+// spp samples at every pixel centre, wavelengths drawn by `sampling`, on 2 threads.
+Film renderCentres(const Scene& s, const SkipOptions& skip, int spp, WavelengthSampling sampling) {
+  RenderOptions o;
+  o.progress = false;
+  o.spp = spp;
+  o.threads = 2;
+  o.skip = skip;
+  o.pixelSampling = PixelSampling::Center;
+  o.sampling = sampling;
+  Renderer r(s, o);
+  return r.render();
+}
+
 SkipOptions none() {
   SkipOptions s;
   s.cullLights = s.fog = s.reduceWavelengths = false;
@@ -272,15 +285,7 @@ TEST(Skip, FogIsBlendedIntoTheExactColourOfFlatSurfaces) {
   ASSERT_TRUE(red->fog);
   EXPECT_FALSE(red->scene.fog);  // the reduced scene is shaded without it
   auto centres = [&](const SkipOptions& skip, int spp, WavelengthSampling sampling) {
-    RenderOptions o;
-    o.progress = false;
-    o.spp = spp;
-    o.threads = 2;
-    o.skip = skip;
-    o.pixelSampling = PixelSampling::Center;
-    o.sampling = sampling;
-    Renderer r(s, o);
-    return r.render();
+    return renderCentres(s, skip, spp, sampling);
   };
   SkipOptions on = none();
   on.reduceWavelengths = true;
@@ -340,15 +345,7 @@ TEST_P(SurfaceReductionTree, FloorBesideDispersiveGlassGetsItsExactColour) {
   EXPECT_EQ(red->flatShape, (std::vector<char>{0, 1}));
   EXPECT_FALSE(spectralReduction(s));
   auto centres = [&](const SkipOptions& skip, int spp, WavelengthSampling sampling) {
-    RenderOptions o;
-    o.progress = false;
-    o.spp = spp;
-    o.threads = 2;
-    o.skip = skip;
-    o.pixelSampling = PixelSampling::Center;
-    o.sampling = sampling;
-    Renderer r(s, o);
-    return r.render();
+    return renderCentres(s, skip, spp, sampling);
   };
   SkipOptions on = SkipOptions{}, off = SkipOptions{};  // every skip on, and the same without this one
   off.reduceWavelengths = false;
