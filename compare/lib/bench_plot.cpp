@@ -17,7 +17,8 @@ struct Axis {
 };
 
 Axis axisOf(double minV, double maxV) {
-  if (!(minV > 0) || !std::isfinite(maxV)) return {0, 1};
+  // No data (min +∞, max 0), or none that a log axis can show: one empty decade.
+  if (!(minV > 0 && maxV >= minV && std::isfinite(maxV))) return {0, 1};
   Axis a{std::floor(std::log10(minV)), std::ceil(std::log10(maxV))};
   if (a.hi <= a.lo) a.hi = a.lo + 1;
   return a;

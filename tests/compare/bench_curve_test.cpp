@@ -113,4 +113,20 @@ TEST(BenchPlot, EscapesTextAndDrawsEveryValidPoint) {
   EXPECT_EQ(svg.rfind("</svg>"), svg.size() - 7);
 }
 
+// No point at all (compare bench --references-only), or none a log axis can show: an empty frame
+// with one decade on each axis, every coordinate finite (it was ∞ cast to int).
+TEST(BenchPlot, WithoutPointsDrawsAnEmptyFrame) {
+  for (const std::vector<std::pair<double, double>>& pts :
+       {std::vector<std::pair<double, double>>{}, std::vector<std::pair<double, double>>{{0.0, 1.0}, {-1.0, std::nan("")}}}) {
+    LogLogPlot p;
+    p.title = "empty";
+    p.series = {{"ours", "#123456", false, pts}};
+    const std::string svg = logLogSvg(p);
+    EXPECT_EQ(count(svg, "<circle"), 0u);
+    EXPECT_EQ(svg.find("inf"), std::string::npos) << svg;
+    EXPECT_EQ(svg.find("nan"), std::string::npos) << svg;
+    EXPECT_EQ(svg.rfind("</svg>"), svg.size() - 7);
+  }
+}
+
 }  // namespace
