@@ -24,13 +24,13 @@ struct PovLook {
   bool uvMapped = false;  // the texture reads the shape's (u, v): it needs uv_vectors
 };
 
-// Image textures become EXR files in `images` (one per material, shared by its shapes).
-// dispersionSamples: POV-Ray's bands for a dispersive interior; 0: max(7, 2·render.wavelengths).
 // Whether the translation gives material m a refracting interior (a transmitting material of a
 // global algorithm that is not one of the transparency modes): only then does its dispersion
 // reach POV-Ray (dispersion bends refracted rays alone).
 bool povRefracts(const spectral::Material& m, spectral::GlobalAlgorithm algo);
 
+// Image textures become EXR files in `images` (one per material, shared by its shapes).
+// dispersionSamples: POV-Ray's bands for a dispersive interior; 0: max(7, 2·render.wavelengths).
 PovLook povLook(const spectral::Material& m, const spectral::Shape& shape, const spectral::Scene& scene,
                 const spectral::RgbColorSpace& cs, FidelityTable& fid, std::vector<PovImage>& images,
                 int dispersionSamples = 0);

@@ -117,18 +117,25 @@ Spectrum Spectrum::sigmoid(SigmoidPolynomial p, float scale, std::shared_ptr<con
   return s;
 }
 
+namespace {
+
+// Planck's law from its grid g at kLambdaMin + i·kPlanckStep, linear between knots; exact
+// outside the visible range.
+float blackbodyAt(const std::vector<float>& g, float kelvin, float lambda) {
+  if (!(lambda >= kLambdaMin && lambda <= kLambdaMax)) return static_cast<float>(planck(lambda, kelvin));
+  const float x = (lambda - kLambdaMin) * (1.0f / kPlanckStep);
+  const size_t i = std::min(static_cast<size_t>(x), g.size() - 2);
+  const float t = x - static_cast<float>(i);
+  return g[i] + t * (g[i + 1] - g[i]);
+}
+
+}  // namespace
+
 float Spectrum::evalUnscaled(float lambda) const {
   switch (kind_) {
     case Kind::Constant: return constant_;
     case Kind::Table: return table_->eval(lambda);
-    case Kind::Blackbody: {
-      if (!(lambda >= kLambdaMin && lambda <= kLambdaMax)) return static_cast<float>(planck(lambda, temperature_));
-      const std::vector<float>& g = *planckGrid_;
-      const float x = (lambda - kLambdaMin) * (1.0f / kPlanckStep);
-      const size_t i = std::min(static_cast<size_t>(x), g.size() - 2);
-      const float t = x - static_cast<float>(i);
-      return g[i] + t * (g[i + 1] - g[i]);
-    }
+    case Kind::Blackbody: return blackbodyAt(*planckGrid_, temperature_, lambda);
     case Kind::Sigmoid: {
       const float v = poly_.eval(lambda);
       return table_ ? v * table_->eval(lambda) : v;
@@ -145,21 +152,9 @@ void Spectrum::evalMany(const float* lambda, float* out, int n) const {
     case Kind::Table:
       for (int i = 0; i < n; ++i) out[i] = scale_ * table_->eval(lambda[i]);
       return;
-    case Kind::Blackbody: {
-      const std::vector<float>& g = *planckGrid_;
-      for (int i = 0; i < n; ++i) {
-        const float l = lambda[i];
-        if (!(l >= kLambdaMin && l <= kLambdaMax)) {
-          out[i] = scale_ * static_cast<float>(planck(l, temperature_));
-          continue;
-        }
-        const float x = (l - kLambdaMin) * (1.0f / kPlanckStep);
-        const size_t k = std::min(static_cast<size_t>(x), g.size() - 2);
-        const float t = x - static_cast<float>(k);
-        out[i] = scale_ * (g[k] + t * (g[k + 1] - g[k]));
-      }
+    case Kind::Blackbody:
+      for (int i = 0; i < n; ++i) out[i] = scale_ * blackbodyAt(*planckGrid_, temperature_, lambda[i]);
       return;
-    }
     case Kind::Sigmoid:
       for (int i = 0; i < n; ++i) out[i] = poly_.eval(lambda[i]);
       if (table_)

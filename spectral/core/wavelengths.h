@@ -92,13 +92,13 @@ struct SampledWavelengths {
 
   static constexpr int size() { return N; }
 
-  // Hero-wavelength stratification: one draw u in [0,1); wavelength i sits at u + i/N (mod 1)
-  // in the sampling domain, so the N values are evenly rotated through the range.
   // The i-th rotated draw, u + i/N wrapped into [0, 1) without a branch.
   static float rotated(float u, int i) {
     const float ui = u + static_cast<float>(i) / N;
     return ui - static_cast<float>(ui >= 1.0f);
   }
+  // Hero-wavelength stratification: one draw u in [0,1); wavelength i sits at u + i/N (mod 1)
+  // in the sampling domain, so the N values are evenly rotated through the range.
   static SampledWavelengths sampleUniform(float u) {
     SampledWavelengths w;
     for (int i = 0; i < N; ++i) {

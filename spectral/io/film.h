@@ -156,9 +156,8 @@ class Film {
   void readSums(const double* sums, size_t count);
 
  private:
-  // ±∞ → ±FLT_MAX; NaN stays NaN (std::clamp compares false both ways).
-  // saturate(L / pdf), 0 where pdf = 0 (a terminated wavelength) whatever L holds; written as
-  // selects so that it compiles without branches (N of these per sample).
+  // L / pdf saturated (±∞ → ±FLT_MAX; NaN stays NaN), 0 where pdf = 0 (a terminated wavelength)
+  // whatever L holds; written as selects so that it compiles without branches (N per sample).
   static float quotient(float L, float pdf) {
     constexpr float kMax = std::numeric_limits<float>::max();
     const bool live = pdf != 0.0f;

@@ -35,10 +35,8 @@ RecursiveTracer<N>::RecursiveTracer(const Scene& scene, const EmbreeScene& geome
 template <int N>
 SampledSpectrum<N> RecursiveTracer<N>::Li(const Ray& ray, const SampledWavelengths<N>& w, Sampler& sampler,
                                           RayCounters& counters) const {
-  Branch b;
-  b.wl = w;
-  const Arrival a = trace(ray, b, sampler, counters);
-  return this->fog(a.L, a.distance, w, counters);
+  Hit hit;
+  return LiFrom(ray, geometry_.intersect(ray, hit) ? &hit : nullptr, w, sampler, counters);
 }
 
 template <int N>
