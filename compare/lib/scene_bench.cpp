@@ -122,14 +122,16 @@ std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const 
 }
 
 // The POV-Ray scene, written for the point about to run (its text is the same for every
-// antialiasing setting; the command line carries the setting), and its argv.
-std::vector<std::string> povArgv(const Job& j, const Scene& scene, const PovTranslateOptions& po, const std::string& image) {
+// antialiasing setting; the command line carries the setting), and its argv: the sweep's threads,
+// or all of them (`threads` 0, POV-Ray's default) for the converged render, which is not timed.
+std::vector<std::string> povArgv(const Job& j, const Scene& scene, const PovTranslateOptions& po, const std::string& image,
+                                 int threads) {
   const PovTranslation t = translateToPov(scene, po);
   writeFileAtomically(j.work / "scene.pov", t.sdl);
   writePovImages(t, j.work);
   std::vector<std::string> argv{j.povray, "-D", "-V", "+FE", "+O" + image, "+Iscene.pov"};
   argv.insert(argv.end(), t.renderArgs.begin(), t.renderArgs.end());
-  if (j.opt->threads > 0) argv.push_back(fmt::format("+WT{}", j.opt->threads));
+  if (threads > 0) argv.push_back(fmt::format("+WT{}", threads));
   return argv;
 }
 
@@ -289,7 +291,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     const bool dispersive = sceneDisperses(scene);
     if (dispersive) po.dispersionSamples = kConvergedDispersionSamples;
     if (isPhysicalAlgorithm(algo)) po.radiosity = fineRadiosity(scene);
-    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr"), j.work / "pov_reference.exr",
+    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr", 0), j.work / "pov_reference.exr",
                                       fmt::format("pov|{}|{}|{}|{}", po.antialias->depth, po.dispersionSamples, common,
                                                   programStamp(j.povray)),
                                       true, r.notes);
@@ -297,7 +299,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     po.radiosity.reset();
     auto povPoint = [&](const std::string& series, const std::string& setting, double cost, const PovTranslateOptions& o,
                         const std::string& image, const Scene& sc) {
-      const Run run = runRepeated(povArgv(j, sc, o, image), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
+      const Run run = runRepeated(povArgv(j, sc, o, image, opt.threads), j.work, j.work / image, opt.repeats, opt.timeoutSeconds, scenePath, true);
       const RgbImage img = readRgbImage((j.work / image).string());
       BenchPoint p = timedPoint("POV-Ray", series, setting, cost, run, opt.repeats);
       p.own = errorOf(img, povRef, cs);
@@ -357,9 +359,9 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
                   "alone (ours: 'render time' printed by spectral render --print-time, scene load to film; POV-Ray: its "
                   "parse + bounding + photon + radiosity + trace times)",
                   opt.repeats),
-      fmt::format("our converged reference: {} spp, {} wavelengths evenly spaced (sampling \"even\"), stratified pixel samples",
+      fmt::format("our converged reference: {} spp, {} wavelengths evenly spaced (sampling \"even\"), stratified pixel samples, all threads",
                   opt.referenceSpp, opt.referenceWavelengths),
-      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid)" +
+      "POV-Ray's converged render: method 1, +A0 +R9 +J (81 jittered samples per pixel, its largest grid), all threads" +
           std::string(sceneDisperses(scene) ? "; its refracting dispersive interiors at dispersion_samples " +
                                                   std::to_string(kConvergedDispersionSamples)
                                             : "") +
