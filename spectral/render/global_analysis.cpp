@@ -116,7 +116,7 @@ void describeGlobalModels(const Scene& scene, std::vector<std::string>& uses, st
     skips.push_back("dispersion: none, all wavelengths stay on one path through every interface");
   else
     skips.push_back(fmt::format("dispersion: refractions at the dispersive interfaces {}; every other interface keeps all "
-                                "wavelengths on one path",
+                                "wavelengths on one path; a path that carries one wavelength is shaded at it alone",
                                 r.dispersion == DispersionMode::Split
                                     ? "split into one path per wavelength (render.dispersion \"split\")"
                                     : "keep the hero wavelength and end the others (render.dispersion \"hero\")"));

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "../models/ambient.h"
@@ -72,6 +73,8 @@ HallIntegrator<N>::HallIntegrator(const Scene& scene, const EmbreeScene& geometr
           "{}: material '{}' has {} but no index of refraction: Hall's model weights reflection and transmission "
           "with the Fresnel terms R_f(θ, λ) and T_f = 1 − R_f from n(λ); add \"ior\" (e.g. 1.5, \"N-BK7\", \"gold\")",
           scene.path.empty() ? "scene" : scene.path, m.name, m.optics.transmits() ? "k_t" : "k_s"));
+  if constexpr (N > 1)
+    if (skip.oneLane) this->setOneLane(std::make_unique<HallIntegrator<1>>(scene, geometry, skip));
 }
 
 template <int N>

@@ -252,8 +252,36 @@ bool RecursiveTracer<N>::spawn(const Ray& ray, Branch child, const SampledSpectr
   child.beta = beta;
   ++counters.secondary;
   if (transmitted) ++counters.refracted;
-  out = trace(ray, child, sampler, counters);
+  out = child.lane >= 0 && oneLane_ ? traceOneLane(ray, child, sampler, counters) : trace(ray, child, sampler, counters);
   return true;
+}
+
+template <int N>
+void RecursiveTracer<N>::setOneLane(std::unique_ptr<RecursiveTracer<1>> tracer) {
+  // W = (1/N)·Σ β_i·c_i has one non-zero term in such a branch: the same test at N = 1 is β·c > N·threshold.
+  tracer->threshold_ = threshold_ * static_cast<float>(N);
+  tracer->maxDepth_ = maxDepth_;
+  tracer->dispersion_ = dispersion_;
+  oneLane_ = std::move(tracer);
+}
+
+template <int N>
+typename RecursiveTracer<N>::Arrival RecursiveTracer<N>::traceOneLane(const Ray& ray, const Branch& b, Sampler& sampler,
+                                                                      RayCounters& counters) const {
+  const int i = b.lane;
+  typename RecursiveTracer<1>::Branch one;
+  one.depth = b.depth;
+  one.media = b.media;
+  one.wl.lambda[0] = b.wl.lambda[i];
+  one.wl.pdf[0] = b.wl.pdf[i];
+  one.beta = SampledSpectrum<1>(b.beta[i]);
+  one.lane = 0;
+  const typename RecursiveTracer<1>::Arrival a = oneLane_->trace(ray, one, sampler, counters);
+  Arrival out;  // L is 0 but at lane i
+  out.L[i] = a.L[0];
+  out.distance = a.distance;
+  out.medium = a.medium;
+  return out;
 }
 
 template <int N>

@@ -33,6 +33,10 @@
 // The default is "split" because it is the cheaper of the two for a given noise by four orders
 // of magnitude, and because it makes the dispersion skip a saving of rays, not only of noise.
 // Interfaces whose eta is the same at every wavelength keep all N wavelengths on one path.
+// A branch that carries one wavelength (after either mode) is traced by the same model compiled
+// for N = 1 (setOneLane): it shades that wavelength alone instead of N lanes of which N − 1 are
+// weighted 0 (SkipOptions::oneLane; the same image: lane-wise arithmetic, the threshold scaled by
+// N so that W is the same number).
 //
 // Adaptive termination. Each branch has a weight β(λ): the product of the coefficients along the
 // path from the camera (k_s, k_t, R_f, T_f, the dispersion weight, and Beer's attenuation of the
@@ -56,6 +60,7 @@
 #include <Imath/ImathVec.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "../core/sampled_spectrum.h"
@@ -199,6 +204,10 @@ class RecursiveTracer : public SceneIntegrator<N> {
     return sumDirectLighting<N>(scene_, lights_, geometry_, p, wl, sampler, counters, skip_, term);
   }
 
+  // The subclass's constructor hands its own model at N = 1 (N > 1, SkipOptions::oneLane on):
+  // it traces every branch that carries one wavelength.
+  void setOneLane(std::unique_ptr<RecursiveTracer<1>> tracer);
+
   using SceneIntegrator<N>::scene_;
   using SceneIntegrator<N>::geometry_;
   using SceneIntegrator<N>::skip_;
@@ -206,6 +215,13 @@ class RecursiveTracer : public SceneIntegrator<N> {
   int maxDepth_ = 5;
   float threshold_ = 1e-3f;
   DispersionMode dispersion_ = DispersionMode::Split;
+
+ private:
+  template <int>
+  friend class RecursiveTracer;
+  // Branch b (b.lane ≥ 0) traced at its one wavelength by oneLane_; the radiance at b.lane, 0 elsewhere.
+  Arrival traceOneLane(const Ray& ray, const Branch& b, Sampler& sampler, RayCounters& counters) const;
+  std::unique_ptr<const RecursiveTracer<1>> oneLane_;
 };
 
 SPECTRAL_DECLARE_SHADING(RecursiveTracer)

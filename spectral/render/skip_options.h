@@ -15,9 +15,11 @@ struct SkipOptions {
                              // from every surface, with weight 0)
   bool dispersion = true;    // all wavelengths stay on one path through an interface whose n does
                              // not vary with λ (off: every refraction ends the secondary wavelengths)
+  bool oneLane = true;       // a branch that carries one wavelength (after a dispersive refraction)
+                             // is shaded at that wavelength alone (off: at all N, the others weighted 0)
 
   // Every skip off (spectral render --no-skips: what the skips save and cost).
-  static SkipOptions allOff() { return {false, false, false, false, false}; }
+  static SkipOptions allOff() { return {false, false, false, false, false, false}; }
 };
 
 }  // namespace spectral

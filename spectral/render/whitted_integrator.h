@@ -17,7 +17,10 @@ template <int N>
 class WhittedIntegrator : public RecursiveTracer<N> {
  public:
   WhittedIntegrator(const Scene& scene, const EmbreeScene& geometry, const SkipOptions& skip = {})
-      : RecursiveTracer<N>(scene, geometry, skip) {}
+      : RecursiveTracer<N>(scene, geometry, skip) {
+    if constexpr (N > 1)
+      if (skip.oneLane) this->setOneLane(std::make_unique<WhittedIntegrator<1>>(scene, geometry, skip));
+  }
 
  protected:
   SampledSpectrum<N> shadeHit(const Ray& ray, const Hit& hit, const typename RecursiveTracer<N>::Branch& b,

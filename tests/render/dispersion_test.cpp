@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include "global_test_util.h"
 #include "spectral/color/colorimetry.h"
 #include "spectral/color/ior_catalog.h"
 #include "spectral/render/renderer.h"
+#include "spectral/scene/scene_loader.h"
 
 using namespace spectral;
 
@@ -185,3 +188,50 @@ TEST(Dispersion, SplitModeSkipSavesRaysWithTheSameImage) {
     for (int x = 0; x < fa.width(); ++x)
       EXPECT_NEAR(fb.pixelXyz(x, y).y, fa.pixelXyz(x, y).y, 1e-5 * fa.pixelXyz(x, y).y + 1e-9) << x << "," << y;
 }
+
+// A branch that carries one wavelength (after a split, or the hero after a hero refraction) is
+// traced by the model compiled for N = 1 (SkipOptions::oneLane). The reference scenes with
+// dispersive glass, under both global models and both dispersion modes, with it on and off: the
+// same image up to rounding (1e-5 of Y: the arithmetic is lane by lane, and the threshold test
+// is scaled by N exactly, N a power of 2), the same rays, and fewer wavelengths shaded.
+class OneLane : public ::testing::TestWithParam<std::tuple<const char*, GlobalAlgorithm, DispersionMode>> {};
+
+TEST_P(OneLane, TracesTheSameTreeShadingFewerWavelengths) {
+  const auto [file, algorithm, mode] = GetParam();
+  Scene s = loadScene(std::string(SPECTRAL_SOURCE_DIR) + "/refscenes/" + file);
+  s.camera.width = 40;
+  s.camera.height = 30;
+  s.render.algorithm = algorithm;
+  s.render.dispersion = mode;
+  RenderOptions on = options(WavelengthSampling::Visible, 2), off = on;
+  on.wavelengths = off.wavelengths = 16;
+  off.skip.oneLane = false;
+  Renderer ra(s, on), rb(s, off);
+  const Film a = ra.render(), b = rb.render();
+  const RayCounters &ca = ra.stats().rays, &cb = rb.stats().rays;
+  EXPECT_GT(ca.heroSplits, 0u);
+  EXPECT_EQ(ca.heroSplits, cb.heroSplits);
+  EXPECT_EQ(ca.secondary, cb.secondary);
+  EXPECT_EQ(ca.shadow, cb.shadow);
+  EXPECT_EQ(ca.shadingPoints, cb.shadingPoints);
+  EXPECT_LT(ca.shadedWavelengths, cb.shadedWavelengths);
+  double worst = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const Imath::V3d p = a.pixelXyz(x, y), q = b.pixelXyz(x, y);
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(p[c] - q[c]) / std::max(q.y, 1e-3));
+    }
+  EXPECT_LT(worst, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DispersiveScenes, OneLane,
+    ::testing::Combine(::testing::Values("dispersive_sphere.json", "prism.json"),
+                       ::testing::Values(GlobalAlgorithm::Whitted, GlobalAlgorithm::Hall),
+                       ::testing::Values(DispersionMode::Split, DispersionMode::Hero)),
+    [](const auto& info) {
+      std::string name = std::get<0>(info.param);
+      name = name.substr(0, name.find('.'));
+      return name + "_" + globalAlgorithmName(std::get<1>(info.param)) + "_" +
+             (std::get<2>(info.param) == DispersionMode::Split ? "split" : "hero");
+    });
