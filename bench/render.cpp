@@ -68,6 +68,47 @@ void BM_EmbreeRawIntersectAndShadow(benchmark::State& state) {
 }
 BENCHMARK(BM_EmbreeRawIntersectAndShadow)->Unit(benchmark::kMillisecond);
 
+// Raw rtcIntersect8 over the same rays in 4 × 2 pixel blocks (320 × 240 divides evenly): what a
+// packet of coherent camera rays costs per ray, against rtcIntersect1's.
+void BM_EmbreeRawIntersect8(benchmark::State& state) {
+  const Renderer r(benchScene(), primaryOptions(4));
+  const auto rays = primaryRays(r.camera());
+  const int w = r.camera().width(), h = r.camera().height();
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  alignas(32) int valid[8];
+  for (int& v : valid) v = -1;
+  for (auto _ : state) {
+    unsigned hits = 0;
+    for (int y = 0; y < h; y += 2)
+      for (int x = 0; x < w; x += 4) {
+        RTCRayHit8 p;
+        for (int k = 0; k < 8; ++k) {
+          const Ray& ray = rays[static_cast<size_t>((y + k / 4) * w + x + k % 4)];
+          p.ray.org_x[k] = ray.origin.x;
+          p.ray.org_y[k] = ray.origin.y;
+          p.ray.org_z[k] = ray.origin.z;
+          p.ray.dir_x[k] = ray.dir.x;
+          p.ray.dir_y[k] = ray.dir.y;
+          p.ray.dir_z[k] = ray.dir.z;
+          p.ray.tnear[k] = ray.tmin;
+          p.ray.tfar[k] = ray.tmax;
+          p.ray.time[k] = 0;
+          p.ray.mask[k] = ~0u;
+          p.ray.id[k] = 0;
+          p.ray.flags[k] = 0;
+          p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, r.geometry().handle(), &ctx, &p);
+        for (int k = 0; k < 8; ++k) hits += p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      }
+    benchmark::DoNotOptimize(hits);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rays.size()));
+}
+BENCHMARK(BM_EmbreeRawIntersect8)->Unit(benchmark::kMillisecond);
+
 // Our wrapper: rtcIntersect1 plus the exact hit point and normals.
 void BM_EmbreeSceneIntersect(benchmark::State& state) {
   const Renderer r(benchScene(), primaryOptions(4));

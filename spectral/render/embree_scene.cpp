@@ -419,10 +419,47 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  finishHit(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit);
+  return true;
+}
 
-  const GeometryRecord& rec = *impl_->records[rh.hit.geomID];
-  const unsigned prim = rh.hit.primID;
-  hit.t = rh.ray.tfar;
+void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found) const {
+  count = std::clamp(count, 0, 8);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(32) int valid[8];
+  alignas(32) RTCRayHit8 p;
+  for (int k = 0; k < 8; ++k) {
+    // The unused lanes repeat the first ray, masked off.
+    const Ray& r = rays[k < count ? k : 0];
+    valid[k] = k < count ? -1 : 0;
+    p.ray.org_x[k] = r.origin.x;
+    p.ray.org_y[k] = r.origin.y;
+    p.ray.org_z[k] = r.origin.z;
+    p.ray.tnear[k] = r.tmin;
+    p.ray.dir_x[k] = r.dir.x;
+    p.ray.dir_y[k] = r.dir.y;
+    p.ray.dir_z[k] = r.dir.z;
+    p.ray.time[k] = 0.0f;
+    p.ray.tfar[k] = r.tmax;
+    p.ray.mask[k] = 0xFFFFFFFFu;
+    p.ray.id[k] = 0;
+    p.ray.flags[k] = 0;
+    p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    p.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+    p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  if (count > 0) rtcIntersect8(valid, impl_->scene, &ctx, &p);
+  for (int k = 0; k < count; ++k) {
+    found[k] = p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    if (found[k]) finishHit(rays[k], p.hit.geomID[k], p.hit.primID[k], p.ray.tfar[k], p.hit.u[k], p.hit.v[k], hits[k]);
+  }
+}
+
+void EmbreeScene::finishHit(const Ray& ray, unsigned geomID, unsigned prim, float t, float hu, float hv, Hit& hit) const {
+  const GeometryRecord& rec = *impl_->records[geomID];
+  hit.t = t;
   hit.u = 0.0f;
   hit.v = 0.0f;
   hit.prim = 0;
@@ -456,8 +493,8 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
       hit.P = ray.origin + hit.t * ray.dir;
       hit.Ng = rec.quadNormal[prim];
       hit.Ns = hit.Ng;
-      hit.u = rh.hit.u;
-      hit.v = rh.hit.v;
+      hit.u = hu;
+      hit.v = hv;
       hit.shape = rec.shapeOfPrim[prim];
       break;
     case Kind::Mesh: {
@@ -466,7 +503,7 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
       const Imath::V3f& p0 = s.positions[tri[0]];
       const Imath::V3f& p1 = s.positions[tri[1]];
       const Imath::V3f& p2 = s.positions[tri[2]];
-      const float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+      const float u = hu, v = hv, w = 1.0f - u - v;
       hit.P = w * p0 + u * p1 + v * p2;  // on the triangle, rather than o + t·d
       Imath::V3f ng = (p1 - p0).cross(p2 - p0);
       const float len = ng.length();
@@ -489,7 +526,6 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
       break;
     }
   }
-  return true;
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

@@ -24,6 +24,12 @@ class EmbreeScene {
 
   // Closest hit with t in [ray.tmin, ray.tmax]; fills hit and returns true, or returns false.
   bool intersect(const Ray& ray, Hit& hit) const;
+  // The closest hits of count ≤ 8 rays in one of Embree's 8-wide packets: found[i] and hits[i]
+  // as intersect(rays[i], hits[i]) would give them (the same t for spheres and planes, which are
+  // intersected by the same code per ray; quads and meshes by Embree's packet kernels, which may
+  // round t, u, v in the last bit differently). For coherent rays (a pixel's or a row's camera
+  // rays) a packet costs a fraction of 8 single queries (bench_render BM_EmbreeRawIntersect8).
+  void intersect8(const Ray* rays, int count, Hit* hits, bool* found) const;
   // Whether anything lies on the ray with t in [ray.tmin, ray.tmax] (shadow rays).
   bool occluded(const Ray& ray) const;
 
@@ -36,6 +42,8 @@ class EmbreeScene {
   static float rayOffset(const Imath::V3f& P);
 
  private:
+  // The Hit of a ray whose closest hit Embree found (geometry, primitive, t, u, v).
+  void finishHit(const Ray& ray, unsigned geomID, unsigned prim, float t, float u, float v, Hit& hit) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

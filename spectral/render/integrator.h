@@ -65,6 +65,9 @@ class Integrator {
     (void)first;
     return Li(ray, w, sampler, counters);
   }
+  // Whether LiFrom starts from the hit it is given (then the renderer finds camera rays' hits in
+  // packets); false for integrators that trace the camera ray themselves.
+  virtual bool startsFromHit() const { return false; }
 };
 
 // An integrator from outside the ray tracer's own choice (integrator_factory.h), given in

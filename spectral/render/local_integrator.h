@@ -22,6 +22,7 @@ class LocalIntegrator : public SceneIntegrator<N> {
                         RayCounters& counters) const override;
   SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                             RayCounters& counters) const override;
+  bool startsFromHit() const override { return true; }
 
   // Shading of a known hit seen along ray, without fog (for tests and for integrators that
   // extend this one). The sampler jitters area-light samples.

@@ -108,6 +108,7 @@ class RecursiveTracer : public SceneIntegrator<N> {
                         RayCounters& counters) const override;
   SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                             RayCounters& counters) const override;
+  bool startsFromHit() const override { return true; }
 
   // Radiance arriving along ray for branch b (the tree below it traced recursively).
   Arrival trace(const Ray& ray, const Branch& b, Sampler& sampler, RayCounters& counters) const;

@@ -34,6 +34,7 @@ class ReducedIntegrator : public Integrator<N> {
                RayCounters& counters) const {
     return inner_->LiFrom(ray, first, hero(w), sampler, counters)[0];
   }
+  bool startsFromHit() const override { return inner_->startsFromHit(); }
   const Spectrum& shape() const { return shape_; }
 
   const Scene& reducedScene() const { return *reduced_; }

@@ -212,6 +212,61 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const ReducedIntegrator<N>* reduced = choice.reduced.get();
   const ReducedIntegrator<N>* surface = choice.surface.get();
   const bool bins = film.options().spectralBins > 0;
+  // Camera rays in packets of 8 consecutive samples (a pixel's, or a row's at low spp), whose
+  // closest hits Embree finds together (EmbreeScene::intersect8) and hands to the integrator
+  // (LiFrom: not traced twice); when the integrator would trace the camera ray again anyway,
+  // one at a time (Li).
+  const bool packets = surface || (reduced ? reduced->startsFromHit() : integrator.startsFromHit());
+  struct Pending {
+    int x = 0, y = 0;
+    std::array<float, 2> offset{0.5f, 0.5f};  // the sample's position in the pixel
+    SampledWavelengths<N> w;
+    Sampler sampler{0, 0, 0, 0};  // at the integrator's first dimension
+  };
+  std::array<Pending, 8> batch;
+  std::array<Ray, 8> rays;
+  std::array<Hit, 8> hits;
+  bool found[8] = {};
+  int count = 0;
+
+  // Shades the batch's samples in order and adds them to the film.
+  auto flush = [&] {
+    if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
+    for (int k = 0; k < count; ++k) {
+      Pending& p = batch[static_cast<size_t>(k)];
+      const Ray& ray = rays[static_cast<size_t>(k)];
+      const Hit* firstHit = packets && found[k] ? &hits[static_cast<size_t>(k)] : nullptr;
+      Film::Prepared<N> prep;
+      // The per-surface reduction: the camera ray's first surface decides.
+      const ReducedIntegrator<N>* one = reduced;
+      // A flat material, or nothing at all (black, or the fog's colour alone).
+      if (surface && (!firstHit || (firstHit->shape >= 0 && choice.flatShape[static_cast<size_t>(firstHit->shape)])))
+        one = surface;
+      if (one) {
+        const float L1 = packets ? one->L1From(ray, firstHit, p.w, p.sampler, counters) : one->L1(ray, p.w, p.sampler, counters);
+        // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
+        const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
+        const float kf = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
+                             : 1.0f;
+        if (bins) {  // the bins take the samples
+          const SampledSpectrum<N> L = one->shape().sample(p.w) * L1;
+          prep = film.prepare(fog ? applyFog(L, fog->color.sample(p.w), kf) : L, p.w);
+        }
+        const Imath::V3f xyz = *separableXyz_ * L1;
+        prep.xyz = fog ? applyFog(xyz, *surfaceFogXyz_, kf) : xyz;
+      } else {
+        prep = film.prepare(packets ? integrator.LiFrom(ray, firstHit, p.w, p.sampler, counters)
+                                    : integrator.Li(ray, p.w, p.sampler, counters),
+                            p.w);
+      }
+      if (single)
+        film.addPrepared(p.x - ox, p.y - oy, prep, 1.0f);
+      else
+        splat(film, ox, oy, *filter_, static_cast<float>(p.x) + p.offset[0], static_cast<float>(p.y) + p.offset[1], prep);
+    }
+    count = 0;
+  };
+
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       // Which stratum the first sample takes: a pure hash of the pixel, as everything else
@@ -221,61 +276,34 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
               ? 0
               : Sampler::mix(opt_.seed ^ 0xA5A5A5A5u ^ (static_cast<std::uint64_t>(x) << 32 | static_cast<std::uint32_t>(y))) % spp;
       for (int s = 0; s < opt_.spp; ++s) {
-        Sampler sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
-                        static_cast<std::uint32_t>(s));
-        std::array<float, 2> offset{0.5f, 0.5f};  // the sample's position in the pixel
+        Pending& p = batch[static_cast<size_t>(count)];
+        p.x = x;
+        p.y = y;
+        p.sampler = Sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
+        Sampler& sampler = p.sampler;
+        p.offset = {0.5f, 0.5f};
         sampler.setDimension(kSamplerDimPixel);
         if (opt_.pixelSampling != PixelSampling::Center) {
           const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
           const auto j = opt_.pixelSampling == PixelSampling::Jitter ? sampler.get2D() : std::array<float, 2>{0.5f, 0.5f};
-          offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
-          offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
+          p.offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
+          p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
         sampler.setDimension(kSamplerDimWavelength);
         const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
         // Stratified over the pixel's samples; u < 1 always (xi < 1).
         const float u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
-        const SampledWavelengths<N> w =
-            opt_.sampling == WavelengthSampling::Even
-                ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
-                : SampledWavelengths<N>::make(opt_.sampling, u);
-        const Ray ray = camera_->generateRay(static_cast<float>(x) + offset[0], static_cast<float>(y) + offset[1]);
+        p.w = opt_.sampling == WavelengthSampling::Even
+                  ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
+                  : SampledWavelengths<N>::make(opt_.sampling, u);
+        rays[static_cast<size_t>(count)] =
+            camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]);
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
-        Film::Prepared<N> prep;
-        // The per-surface reduction: the camera ray's first surface decides, and the hit found
-        // for it is handed to whichever integrator shades the sample (LiFrom: not traced twice).
-        const ReducedIntegrator<N>* one = reduced;
-        Hit first;
-        const Hit* firstHit = nullptr;
-        if (surface) {
-          if (geometry_->intersect(ray, first)) firstHit = &first;
-          // A flat material, or nothing at all (black, or the fog's colour alone).
-          if (!firstHit || (first.shape >= 0 && choice.flatShape[static_cast<size_t>(first.shape)])) one = surface;
-        }
-        if (one) {
-          const float L1 = surface ? one->L1From(ray, firstHit, w, sampler, counters) : one->L1(ray, w, sampler, counters);
-          // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
-          const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
-          const float k = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
-                              : 1.0f;
-          if (bins) {  // the bins take the samples
-            const SampledSpectrum<N> L = one->shape().sample(w) * L1;
-            prep = film.prepare(fog ? applyFog(L, fog->color.sample(w), k) : L, w);
-          }
-          const Imath::V3f xyz = *separableXyz_ * L1;
-          prep.xyz = fog ? applyFog(xyz, *surfaceFogXyz_, k) : xyz;
-        } else {
-          prep = film.prepare(surface ? integrator.LiFrom(ray, firstHit, w, sampler, counters)
-                                      : integrator.Li(ray, w, sampler, counters),
-                              w);
-        }
-        if (single)
-          film.addPrepared(x - ox, y - oy, prep, 1.0f);
-        else
-          splat(film, ox, oy, *filter_, static_cast<float>(x) + offset[0], static_cast<float>(y) + offset[1], prep);
+        if (++count == 8) flush();
       }
     }
+  flush();
   return counters;
 }
 

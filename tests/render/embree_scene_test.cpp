@@ -173,3 +173,53 @@ TEST(EmbreeScene, DegenerateShapesAreNamedInTheError) {
   u.shapes.push_back(build::quad({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, 0));  // edges parallel
   EXPECT_THROW(EmbreeScene{u}, std::invalid_argument);
 }
+
+// intersect8 against intersect, ray by ray, on every kind of shape (sphere and plane: user
+// geometry, the same double-precision code per ray, so the same hit exactly; quad and box mesh:
+// Embree's packet kernels, within 1e-5 of t and of the barycentrics, float rounding of the
+// same formulas), in packets of 1 to 8 rays, with misses among them.
+TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
+  Scene s = withMaterial();
+  s.shapes.push_back(sphere({0, 0, 0}, 1));
+  s.shapes.push_back(build::plane({0, -1.5f, 0}, {0, 1, 0}, 0));
+  s.shapes.push_back(build::quad({1.5f, -1, -1}, {0, 2, 0}, {0, 0, 2}, 0));
+  s.shapes.push_back(build::box({-3, -1, -1}, {-2, 1, 1}, 0));
+  const EmbreeScene es(s);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 61; ++i) {  // a fan from (0, 0.5, -6): hits of every shape, misses above
+    const float a = -0.9f + 0.03f * static_cast<float>(i);
+    rays.push_back(ray({0, 0.5f, -6}, {std::sin(a), 0.35f - 0.02f * static_cast<float>(i % 7) * 4.0f, std::cos(a)}));
+  }
+  int kinds[4] = {}, misses = 0;
+  for (int count = 1; count <= 8; ++count)
+    for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
+      Hit hits[8];
+      bool found[8];
+      es.intersect8(&rays[start], count, hits, found);
+      for (int k = 0; k < count; ++k) {
+        Hit h;
+        const bool f = es.intersect(rays[start + static_cast<size_t>(k)], h);
+        ASSERT_EQ(found[k], f) << start + static_cast<size_t>(k);
+        if (!f) {
+          ++misses;
+          continue;
+        }
+        const Hit& p = hits[k];
+        ASSERT_EQ(p.shape, h.shape);
+        ++kinds[h.shape];
+        EXPECT_EQ(p.prim, h.prim);
+        if (h.shape <= 1) {
+          EXPECT_EQ(p.t, h.t);
+          EXPECT_EQ(p.P, h.P);
+          EXPECT_EQ(p.Ng, h.Ng);
+        } else {
+          EXPECT_NEAR(p.t, h.t, 1e-5f * h.t);
+          EXPECT_NEAR(p.u, h.u, 1e-5f);
+          EXPECT_NEAR(p.v, h.v, 1e-5f);
+          EXPECT_NEAR(p.Ng.dot(h.Ng), 1.0f, 1e-6f);
+        }
+      }
+    }
+  for (int k = 0; k < 4; ++k) EXPECT_GT(kinds[k], 0) << "shape " << k << " never hit";
+  EXPECT_GT(misses, 0);
+}
