@@ -291,8 +291,11 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     const bool dispersive = sceneDisperses(scene);
     if (dispersive) po.dispersionSamples = kConvergedDispersionSamples;
     if (isPhysicalAlgorithm(algo)) po.radiosity = fineRadiosity(scene);
+    // Keyed by the SDL and the command line themselves: every setting of the translation (its
+    // bands, its radiosity block) is in them.
+    const PovTranslation refSdl = translateToPov(scene, po);
     const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr", 0), j.work / "pov_reference.exr",
-                                      fmt::format("pov|{}|{}|{}|{}", po.antialias->depth, po.dispersionSamples, common,
+                                      fmt::format("pov|{}|{}|{}|{}", refSdl.sdl, joinedArgv(refSdl.renderArgs), common,
                                                   programStamp(j.povray)),
                                       true, r.notes);
     po.dispersionSamples = 0;
