@@ -17,8 +17,8 @@
 //  - "split" (default): the branch splits into N branches, one per wavelength, each refracted
 //    with its own n(λ_i) and carrying that wavelength alone (weight 1 at λ_i, 0 elsewhere). No
 //    noise beyond the non-dispersive case; the cost is N times the rays of the tree below the
-//    interface (measured, BM_DispersionNoise: 2.5× the time of a constant-n glass at N = 8, the
-//    same noise).
+//    interface, each shaded at its one wavelength (measured, BM_DispersionNoise: 2.0× the time
+//    of a constant-n glass at N = 8, the same noise; 2.5× when each was shaded at all N).
 //  - "hero": the branch keeps its hero wavelength (index 0) and ends the others
 //    (SampledWavelengths::terminateSecondary: their pdf becomes 0, the hero's is divided by N);
 //    the refracted ray follows the hero's direction and its radiance enters the parent with the
