@@ -124,15 +124,17 @@ std::vector<std::string> oursArgv(const Job& j, int spp, int wavelengths, const 
 // The POV-Ray scene, written for the point about to run (its text is the same for every
 // antialiasing setting; the command line carries the setting), and its argv: the sweep's threads,
 // or all of them (`threads` 0, POV-Ray's default) for the converged render, which is not timed.
-std::vector<std::string> povArgv(const Job& j, const Scene& scene, const PovTranslateOptions& po, const std::string& image,
-                                 int threads) {
-  const PovTranslation t = translateToPov(scene, po);
+std::vector<std::string> povArgv(const Job& j, const PovTranslation& t, const std::string& image, int threads) {
   writeFileAtomically(j.work / "scene.pov", t.sdl);
   writePovImages(t, j.work);
   std::vector<std::string> argv{j.povray, "-D", "-V", "+FE", "+O" + image, "+Iscene.pov"};
   argv.insert(argv.end(), t.renderArgs.begin(), t.renderArgs.end());
   if (threads > 0) argv.push_back(fmt::format("+WT{}", threads));
   return argv;
+}
+std::vector<std::string> povArgv(const Job& j, const Scene& scene, const PovTranslateOptions& po, const std::string& image,
+                                 int threads) {
+  return povArgv(j, translateToPov(scene, po), image, threads);
 }
 
 // A converged render, cached under DIR/cache by the hash of everything that makes it.
@@ -294,7 +296,7 @@ SceneBenchResult benchScene(const fs::path& scenePath, const BenchOptions& opt) 
     // Keyed by the SDL and the command line themselves: every setting of the translation (its
     // bands, its radiosity block) is in them.
     const PovTranslation refSdl = translateToPov(scene, po);
-    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, scene, po, "pov_reference.exr", 0), j.work / "pov_reference.exr",
+    const RgbImage povRef = converged(j, "POV-Ray", povArgv(j, refSdl, "pov_reference.exr", 0), j.work / "pov_reference.exr",
                                       fmt::format("pov|{}|{}|{}|{}", refSdl.sdl, joinedArgv(refSdl.renderArgs), common,
                                                   programStamp(j.povray)),
                                       true, r.notes);

@@ -259,9 +259,8 @@ bool RecursiveTracer<N>::spawn(const Ray& ray, Branch child, const SampledSpectr
 template <int N>
 void RecursiveTracer<N>::setOneLane(std::unique_ptr<RecursiveTracer<1>> tracer) {
   // W = (1/N)·Σ β_i·c_i has one non-zero term in such a branch: the same test at N = 1 is β·c > N·threshold.
+  // (Depth and dispersion mode it has from the same scene.)
   tracer->threshold_ = threshold_ * static_cast<float>(N);
-  tracer->maxDepth_ = maxDepth_;
-  tracer->dispersion_ = dispersion_;
   oneLane_ = std::move(tracer);
 }
 
