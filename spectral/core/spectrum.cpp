@@ -88,10 +88,50 @@ std::shared_ptr<const SpectrumTable> withEvenStep(std::shared_ptr<const Spectrum
 }
 }  // namespace
 
+namespace {
+
+// f at kLambdaMin + i·step over the visible range (the last knot at kLambdaMax), the wavelength
+// in double (a float's rounding of it would show in a steep Planck curve).
+template <class F>
+std::shared_ptr<const Spectrum::Grid> sampledGrid(double step, F f) {
+  const int n = static_cast<int>(std::lround(kLambdaRange / step)) + 1;
+  auto g = std::make_shared<Spectrum::Grid>();
+  g->invStep = static_cast<float>(1.0 / step);
+  g->v.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) g->v[static_cast<size_t>(i)] = f(kLambdaMin + i * step);
+  return g;
+}
+
+// The grid a table's piecewise-linear function is exactly (to float rounding) on: the coarsest
+// of 1, 0.5 and 0.1 nm that holds every knot inside the visible range; none when no such grid
+// exists, or when the table drops to zero inside the visible range (the step at its end would
+// become a ramp).
+std::shared_ptr<const Spectrum::Grid> tableGrid(const SpectrumTable& t) {
+  if (t.lambda.empty()) return nullptr;
+  if (t.zeroOutside && (t.lambda.front() > kLambdaMin || t.lambda.back() < kLambdaMax)) return nullptr;
+  for (const double step : {1.0, 0.5, 0.1}) {
+    bool onGrid = true;
+    for (float l : t.lambda) {
+      if (l < kLambdaMin || l > kLambdaMax) continue;
+      // On the grid to a float's rounding of the knot (its ulp is 6e-5 nm at 830 nm).
+      const double r = (static_cast<double>(l) - kLambdaMin) / step;
+      if (std::fabs(r - std::round(r)) * step > 1e-4) {
+        onGrid = false;
+        break;
+      }
+    }
+    if (onGrid) return sampledGrid(step, [&](double l) { return t.eval(static_cast<float>(l)); });
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 Spectrum Spectrum::table(std::shared_ptr<const SpectrumTable> t) {
   Spectrum s;
   s.kind_ = Kind::Table;
   s.table_ = withEvenStep(std::move(t));
+  if (s.table_) s.grid_ = tableGrid(*s.table_);
   return s;
 }
 
@@ -101,10 +141,7 @@ Spectrum Spectrum::blackbody(float kelvin) {
   Spectrum s;
   s.kind_ = Kind::Blackbody;
   s.temperature_ = kelvin;
-  const int n = static_cast<int>(std::lround(kLambdaRange / kPlanckStep)) + 1;
-  auto grid = std::make_shared<std::vector<float>>(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) (*grid)[static_cast<size_t>(i)] = static_cast<float>(planck(kLambdaMin + i * static_cast<double>(kPlanckStep), kelvin));
-  s.planckGrid_ = std::move(grid);
+  s.grid_ = sampledGrid(kPlanckStep, [&](double l) { return static_cast<float>(planck(l, kelvin)); });
   return s;
 }
 
@@ -119,23 +156,23 @@ Spectrum Spectrum::sigmoid(SigmoidPolynomial p, float scale, std::shared_ptr<con
 
 namespace {
 
-// Planck's law from its grid g at kLambdaMin + i·kPlanckStep, linear between knots; exact
-// outside the visible range.
-float blackbodyAt(const std::vector<float>& g, float kelvin, float lambda) {
-  if (!(lambda >= kLambdaMin && lambda <= kLambdaMax)) return static_cast<float>(planck(lambda, kelvin));
-  const float x = (lambda - kLambdaMin) * (1.0f / kPlanckStep);
-  const size_t i = std::min(static_cast<size_t>(x), g.size() - 2);
+// The grid's linear interpolation at lambda, which must lie in the visible range.
+inline float gridAt(const Spectrum::Grid& g, float lambda) {
+  const float x = (lambda - kLambdaMin) * g.invStep;
+  const size_t i = std::min(static_cast<size_t>(x), g.v.size() - 2);
   const float t = x - static_cast<float>(i);
-  return g[i] + t * (g[i + 1] - g[i]);
+  return g.v[i] + t * (g.v[i + 1] - g.v[i]);
 }
+inline bool visible(float lambda) { return lambda >= kLambdaMin && lambda <= kLambdaMax; }  // false for NaN
 
 }  // namespace
 
 float Spectrum::evalUnscaled(float lambda) const {
+  if (grid_ && visible(lambda)) return gridAt(*grid_, lambda);
   switch (kind_) {
     case Kind::Constant: return constant_;
     case Kind::Table: return table_->eval(lambda);
-    case Kind::Blackbody: return blackbodyAt(*planckGrid_, temperature_, lambda);
+    case Kind::Blackbody: return static_cast<float>(planck(lambda, temperature_));
     case Kind::Sigmoid: {
       const float v = poly_.eval(lambda);
       return table_ ? v * table_->eval(lambda) : v;
@@ -145,15 +182,17 @@ float Spectrum::evalUnscaled(float lambda) const {
 }
 
 void Spectrum::evalMany(const float* lambda, float* out, int n) const {
+  if (grid_) {
+    for (int i = 0; i < n; ++i) out[i] = scale_ * (visible(lambda[i]) ? gridAt(*grid_, lambda[i]) : evalUnscaled(lambda[i]));
+    return;
+  }
   switch (kind_) {
     case Kind::Constant:
       for (int i = 0; i < n; ++i) out[i] = constant_ * scale_;
       return;
     case Kind::Table:
-      for (int i = 0; i < n; ++i) out[i] = scale_ * table_->eval(lambda[i]);
-      return;
     case Kind::Blackbody:
-      for (int i = 0; i < n; ++i) out[i] = scale_ * blackbodyAt(*planckGrid_, temperature_, lambda[i]);
+      for (int i = 0; i < n; ++i) out[i] = scale_ * evalUnscaled(lambda[i]);
       return;
     case Kind::Sigmoid:
       for (int i = 0; i < n; ++i) out[i] = poly_.eval(lambda[i]);

@@ -59,6 +59,14 @@ class Spectrum {
   float temperature() const { return temperature_; }
   const SigmoidPolynomial& polynomial() const { return poly_; }
   const SpectrumTable* tableData() const { return table_.get(); }
+  // True when both are the same function by construction (same kind, parameters, scale and
+  // shared table): a material whose k_a is its k_d evaluates it once.
+  bool sameAs(const Spectrum& o) const {
+    return kind_ == o.kind_ && scale_ == o.scale_ && constant_ == o.constant_ && temperature_ == o.temperature_ &&
+           poly_.c0 == o.poly_.c0 && poly_.c1 == o.poly_.c1 && poly_.c2 == o.poly_.c2 && table_ == o.table_;
+  }
+  // The evaluation grid's step in nm (see grid_), 0 when evaluated otherwise.
+  float gridStep() const { return grid_ ? 1.0f / grid_->invStep : 0.0f; }
 
   float operator()(float lambda) const { return scale_ * evalUnscaled(lambda); }
 
@@ -77,6 +85,21 @@ class Spectrum {
   // Human-readable summary for `info` and error messages.
   std::string describe() const;
 
+  // The values at kLambdaMin + i·step over the visible range, evaluated there by linear
+  // interpolation (exact outside it), so that a sample costs two loads per wavelength:
+  //  - Blackbody: Planck's law every kPlanckStep. Relative error ≈ h²/8·|B''/B|: 1.1e-5 at
+  //    1000 K, 3.5e-7 at 3200 K, 6e-8 at 6500 K (5e-5 at 500 K), plus float rounding
+  //    (tests/core/spectrum_test.cpp checks it), far under a half float's 5e-4; it spares a
+  //    per-sample exp and pow in the renderer's hot path.
+  //  - Table: when every knot inside the visible range lies on a grid of 1, 0.5 or 0.1 nm
+  //    (and a table that is zero outside its range covers the visible range), the table
+  //    resampled on that grid: the same piecewise-linear function (to float rounding), found
+  //    without a search. Other tables are evaluated at their knots.
+  struct Grid {  // (public for the evaluation helpers of spectrum.cpp)
+    float invStep = 0.0f;
+    std::vector<float> v;  // at kLambdaMin + i / invStep, i = 0 … v.size() − 1 (the last at kLambdaMax)
+  };
+
  private:
   float evalUnscaled(float lambda) const;
 
@@ -86,12 +109,7 @@ class Spectrum {
   float temperature_ = 0.0f;
   SigmoidPolynomial poly_;
   std::shared_ptr<const SpectrumTable> table_;  // Table kind, or the illuminant of a Sigmoid
-  // Blackbody: Planck's law at kLambdaMin + i·kPlanckStep over the visible range, evaluated
-  // between knots by linear interpolation (exact outside it). Relative error ≈ h²/8·|B''/B|:
-  // 1.1e-5 at 1000 K, 3.5e-7 at 3200 K, 6e-8 at 6500 K (5e-5 at 500 K), plus float rounding
-  // (tests/core/spectrum_test.cpp checks it), far under a half float's 5e-4; it spares a
-  // per-sample exp and pow in the renderer's hot path.
-  std::shared_ptr<const std::vector<float>> planckGrid_;
+  std::shared_ptr<const Grid> grid_;  // see Grid
 };
 
 inline constexpr float kPlanckStep = 0.1f;  // nm

@@ -40,6 +40,11 @@ inline double analyticSample(double u) {
 struct Table {
   std::array<float, kKnots + 1> lambda{};  // the inverse CDF at u = k/kKnots
   std::array<float, kKnots> pdf{};         // the density on [lambda[k], lambda[k+1])
+  // Segment k as one 16-byte record, for the renderer's draws: one cache line per wavelength.
+  struct Segment {
+    float lambda, width, pdf, unused;  // lambda[k], lambda[k+1] − lambda[k], pdf[k]
+  };
+  std::array<Segment, kKnots> segment{};
 };
 inline const Table& table() {
   static const Table t = [] {
@@ -48,6 +53,7 @@ inline const Table& table() {
     r.lambda[0] = kLambdaMin;
     r.lambda[kKnots] = kLambdaMax;
     for (int k = 0; k < kKnots; ++k) r.pdf[k] = 1.0f / (kKnots * (r.lambda[k + 1] - r.lambda[k]));
+    for (int k = 0; k < kKnots; ++k) r.segment[k] = {r.lambda[k], r.lambda[k + 1] - r.lambda[k], r.pdf[k], 0.0f};
     return r;
   }();
   return t;
@@ -107,10 +113,22 @@ struct SampledWavelengths {
     }
     return w;
   }
+  // The N rotated draws u + i/N fall at the same place x − k₀ inside their table segments
+  // (kKnots is a multiple of N): the segment index is found once and stepped by kKnots/N.
   static SampledWavelengths sampleVisible(float u) {
+    static_assert(visible_pdf::kKnots % N == 0, "the rotated draws must land on the table's segments alike");
     SampledWavelengths w;
     const visible_pdf::Table& t = visible_pdf::table();
-    for (int i = 0; i < N; ++i) w.lambda[i] = visible_pdf::sampleFrom(t, rotated(u, i), w.pdf[i]);
+    const float x = u * visible_pdf::kKnots;  // exact: a power-of-two scaling
+    const int i0 = static_cast<int>(x);
+    const int k0 = i0 < visible_pdf::kKnots - 1 ? i0 : visible_pdf::kKnots - 1;
+    const float f = x - static_cast<float>(k0);
+    for (int i = 0; i < N; ++i) {
+      const auto& seg = t.segment[static_cast<size_t>((k0 + i * (visible_pdf::kKnots / N)) & (visible_pdf::kKnots - 1))];
+      const float l = seg.lambda + f * seg.width;
+      w.lambda[i] = l < kLambdaMax ? l : kLambdaMax;
+      w.pdf[i] = seg.pdf;
+    }
     return w;
   }
   // Deterministic evenly spaced set: with offset = (s + 0.5)/S over S samples per pixel, all N·S

@@ -100,12 +100,13 @@ class Film {
     Prepared<N> s;
     std::array<float, N> v;
     for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
-    for (int i = 0; i < N; ++i) {
-      s.xyz += cmf_(w.lambda[i]) * v[i];
-      s.lambda[i] = w.lambda[i];
-      s.value[i] = v[i] / N;
-    }
+    for (int i = 0; i < N; ++i) s.xyz += cmf_(w.lambda[i]) * v[i];
     s.xyz /= static_cast<float>(N);
+    if (opt_.spectralBins > 0)  // what only the bins read
+      for (int i = 0; i < N; ++i) {
+        s.lambda[i] = w.lambda[i];
+        s.value[i] = v[i] / N;
+      }
     return s;
   }
   // Weights may be negative (filters with negative lobes); the pixel is then Σ weight·value /

@@ -21,7 +21,7 @@ struct SurfaceCoefficients {
   static SurfaceCoefficients at(const Material& mat, const SampledWavelengths<N>& w) {
     SurfaceCoefficients c;
     c.ka = mat.ka.sample(w);
-    c.kd = mat.kd.sample(w);
+    c.kd = mat.kd.sameAs(mat.ka) ? c.ka : mat.kd.sample(w);  // k_a = k_d is common: evaluated once
     c.ks = mat.ks.sample(w);
     c.emission = mat.emission.sample(w);
     c.m = mat.m;
