@@ -15,6 +15,7 @@
 #pragma once
 #include <Imath/ImathVec.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -69,6 +70,7 @@ struct LightingPoint {
 
 // Visibility: whether a light sample's shadow segment is clear, an object with
 //   bool operator()(const Ray& shadowRay, RayCounters& counters) const;
+// or one whose verdict comes later (PacketVisibility, below: kDeferred).
 // The ray tracer asks Embree (EmbreeVisibility, one shadow ray counted per call); the scan-line
 // path has no shadows (AlwaysVisible: every sample that can contribute is counted as visible,
 // no ray is traced). The culling and sampling logic above it is the same for both.
@@ -82,6 +84,50 @@ struct EmbreeVisibility {
 struct AlwaysVisible {
   bool operator()(const Ray&, RayCounters&) const { return true; }
 };
+
+// Shadow rays of several shading points traced together, in Embree's 8-wide packets
+// (EmbreeScene::occluded8): what a light sample would bring is computed before its verdict and
+// added to its point's sum once its packet is traced. The light loop hands its samples over
+// through PacketVisibility; trace() must run before the sums are read.
+template <int N>
+class ShadowPacket {
+ public:
+  explicit ShadowPacket(const EmbreeScene& geometry) : geometry_(geometry) {}
+  ShadowPacket(const ShadowPacket&) = delete;
+  ShadowPacket& operator=(const ShadowPacket&) = delete;
+  // *sum += L unless the shadow ray is blocked (decided in trace()).
+  void add(const Ray& shadow, const SampledSpectrum<N>& L, SampledSpectrum<N>* sum) {
+    rays_[count_] = shadow;
+    L_[count_] = L;
+    sum_[count_] = sum;
+    if (++count_ == 8) trace();
+  }
+  void trace() {
+    if (count_ == 0) return;
+    bool blocked[8];
+    geometry_.occluded8(rays_.data(), count_, blocked);
+    for (int k = 0; k < count_; ++k)
+      if (!blocked[k]) *sum_[k] += L_[k];
+    count_ = 0;
+  }
+
+ private:
+  const EmbreeScene& geometry_;
+  std::array<Ray, 8> rays_;
+  std::array<SampledSpectrum<N>, 8> L_;
+  std::array<SampledSpectrum<N>*, 8> sum_{};
+  int count_ = 0;
+};
+// The visibility of one shading point whose shadow rays go into a packet: its light samples'
+// contributions land in *sum (one shadow ray counted per sample, as EmbreeVisibility counts).
+template <int N>
+struct PacketVisibility {
+  static constexpr bool kDeferred = true;
+  ShadowPacket<N>& packet;
+  SampledSpectrum<N>* sum;
+};
+template <class Visibility>
+inline constexpr bool defersVisibility = requires { requires Visibility::kDeferred; };
 
 // Term: an object with
 //   SampledSpectrum<N> direct(const ShadingContext& withLight, const LightSpectra<N>&) const;
@@ -145,7 +191,18 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
         ++counters.shadowSkipped;
         continue;
       }
-      if (!visible(shadow, counters) || !contributes) continue;
+      if constexpr (defersVisibility<Visibility>) {
+        ++counters.shadow;
+        if (!contributes) {  // traced all the same (the skip is off), as EmbreeVisibility would
+          visible.packet.add(shadow, SampledSpectrum<N>(0.0f), visible.sum);
+          continue;
+        }
+        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+        visible.packet.add(shadow, term.direct(lc, spectra) * s.factor, visible.sum);
+        continue;
+      } else {
+        if (!visible(shadow, counters) || !contributes) continue;
+      }
       if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
       L += term.direct(lc, spectra) * s.factor;
     }

@@ -423,6 +423,28 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
   return true;
 }
 
+namespace {
+// Lanes k < count of a packet from rays[k], the others repeating the first ray, masked off.
+void fillRay8(const Ray* rays, int count, RTCRay8& p, int* valid) {
+  for (int k = 0; k < 8; ++k) {
+    const Ray& r = rays[k < count ? k : 0];
+    valid[k] = k < count ? -1 : 0;
+    p.org_x[k] = r.origin.x;
+    p.org_y[k] = r.origin.y;
+    p.org_z[k] = r.origin.z;
+    p.tnear[k] = r.tmin;
+    p.dir_x[k] = r.dir.x;
+    p.dir_y[k] = r.dir.y;
+    p.dir_z[k] = r.dir.z;
+    p.time[k] = 0.0f;
+    p.tfar[k] = r.tmax;
+    p.mask[k] = 0xFFFFFFFFu;
+    p.id[k] = 0;
+    p.flags[k] = 0;
+  }
+}
+}  // namespace
+
 void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found) const {
   count = std::clamp(count, 0, 8);
   RTCIntersectContext ctx;
@@ -430,22 +452,8 @@ void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found)
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(32) int valid[8];
   alignas(32) RTCRayHit8 p;
+  fillRay8(rays, count, p.ray, valid);
   for (int k = 0; k < 8; ++k) {
-    // The unused lanes repeat the first ray, masked off.
-    const Ray& r = rays[k < count ? k : 0];
-    valid[k] = k < count ? -1 : 0;
-    p.ray.org_x[k] = r.origin.x;
-    p.ray.org_y[k] = r.origin.y;
-    p.ray.org_z[k] = r.origin.z;
-    p.ray.tnear[k] = r.tmin;
-    p.ray.dir_x[k] = r.dir.x;
-    p.ray.dir_y[k] = r.dir.y;
-    p.ray.dir_z[k] = r.dir.z;
-    p.ray.time[k] = 0.0f;
-    p.ray.tfar[k] = r.tmax;
-    p.ray.mask[k] = 0xFFFFFFFFu;
-    p.ray.id[k] = 0;
-    p.ray.flags[k] = 0;
     p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     p.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
     p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
@@ -455,6 +463,17 @@ void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found)
     found[k] = p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     if (found[k]) finishHit(rays[k], p.hit.geomID[k], p.hit.primID[k], p.ray.tfar[k], p.hit.u[k], p.hit.v[k], hits[k]);
   }
+}
+
+void EmbreeScene::occluded8(const Ray* rays, int count, bool* blocked) const {
+  count = std::clamp(count, 0, 8);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  alignas(32) int valid[8];
+  alignas(32) RTCRay8 p;
+  fillRay8(rays, count, p, valid);
+  if (count > 0) rtcOccluded8(valid, impl_->scene, &ctx, &p);
+  for (int k = 0; k < count; ++k) blocked[k] = p.tfar[k] < 0.0f && std::isinf(p.tfar[k]);
 }
 
 void EmbreeScene::finishHit(const Ray& ray, unsigned geomID, unsigned prim, float t, float hu, float hv, Hit& hit) const {

@@ -32,6 +32,9 @@ class EmbreeScene {
   void intersect8(const Ray* rays, int count, Hit* hits, bool* found) const;
   // Whether anything lies on the ray with t in [ray.tmin, ray.tmax] (shadow rays).
   bool occluded(const Ray& ray) const;
+  // blocked[i] = occluded(rays[i]) for count ≤ 8 rays, traced as one of Embree's 8-wide packets
+  // (shadow rays of neighbouring shading points, direct_lighting.h's ShadowPacket).
+  void occluded8(const Ray* rays, int count, bool* blocked) const;
 
   // The committed Embree scene and device (for benchmarks that call rtcIntersect1 directly).
   RTCScene handle() const;

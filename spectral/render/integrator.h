@@ -48,6 +48,16 @@ struct RayCounters {
   }
 };
 
+// One camera sample of a packet: its ray, the ray's closest hit (nullptr for none), its
+// wavelengths and its sampler (at the integrator's first dimension).
+template <int N>
+struct PacketSample {
+  const Ray* ray = nullptr;
+  const Hit* first = nullptr;
+  const SampledWavelengths<N>* w = nullptr;
+  Sampler* sampler = nullptr;
+};
+
 template <int N>
 class Integrator {
  public:
@@ -64,6 +74,15 @@ class Integrator {
                                     RayCounters& counters) const {
     (void)first;
     return Li(ray, w, sampler, counters);
+  }
+  // out[k] = LiFrom(samples[k]) for k < count ≤ 8 (the renderer's packet of camera samples).
+  // This default shades them one by one; an integrator that can trace their rays together
+  // overrides it (LocalIntegrator: the shadow rays in packets), with the same results up to
+  // the order of a sum.
+  virtual void LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
+                            RayCounters& counters) const {
+    for (int k = 0; k < count; ++k)
+      out[k] = LiFrom(*samples[k].ray, samples[k].first, *samples[k].w, *samples[k].sampler, counters);
   }
   // Whether LiFrom starts from the hit it is given (then the renderer finds camera rays' hits in
   // packets); false for integrators that trace the camera ray themselves.

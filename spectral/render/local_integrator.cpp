@@ -1,11 +1,13 @@
 #include "local_integrator.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "../models/local_model.h"
 #include "../models/shading_context.h"
 #include "../models/surface_coefficients.h"
+#include "direct_lighting.h"
 #include "local_term.h"
 #include "surface_uv.h"
 
@@ -38,8 +40,33 @@ SampledSpectrum<N> LocalIntegrator<N>::shade(const Ray& ray, const Hit& hit, con
 }
 
 template <int N>
+void LocalIntegrator<N>::LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
+                                      RayCounters& counters) const {
+  ShadowPacket<N> packet(geometry_);
+  std::array<SampledSpectrum<N>, 8> lit;  // Σ over each point's clear shadow rays
+  for (int k = 0; k < count; ++k) {
+    const PacketSample<N>& s = samples[k];
+    if (s.first) out[k] = shadeWith(*s.ray, *s.first, *s.w, *s.sampler, counters, PacketVisibility<N>{packet, &lit[k]});
+  }
+  packet.trace();
+  for (int k = 0; k < count; ++k) {
+    const PacketSample<N>& s = samples[k];
+    out[k] = s.first ? this->fog(out[k] + lit[k], s.first->t * s.ray->dir.length(), *s.w, counters)
+                     : this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), *s.w, counters);
+  }
+}
+
+template <int N>
 SampledSpectrum<N> LocalIntegrator<N>::shade(const Ray& ray, const Hit& hit, const SampledWavelengths<N>& w,
                                              Sampler& sampler, RayCounters& counters) const {
+  return shadeWith(ray, hit, w, sampler, counters, EmbreeVisibility{geometry_});
+}
+
+template <int N>
+template <class Visibility>
+SampledSpectrum<N> LocalIntegrator<N>::shadeWith(const Ray& ray, const Hit& hit, const SampledWavelengths<N>& w,
+                                                 Sampler& sampler, RayCounters& counters,
+                                                 const Visibility& visible) const {
   const Shape& shape = scene_.shapes[hit.shape];
   const Material& mat = scene_.materials[shape.material];
   ++counters.shadingPoints;
@@ -63,7 +90,7 @@ SampledSpectrum<N> LocalIntegrator<N>::shade(const Ray& ray, const Hit& hit, con
 
   SampledSpectrum<N> L = localConstantTerm(c, lights_.ambientLight(scene_, w));
   if (!lights_.direct.empty())
-    L += sumDirectLighting<N>(scene_, lights_, geometry_, p, w, sampler, counters, skip_, LocalTerm<N>{mat.model, c});
+    L += sumDirectLightingWith<N>(scene_, lights_, visible, p, w, sampler, counters, skip_, LocalTerm<N>{mat.model, c});
   return L;
 }
 

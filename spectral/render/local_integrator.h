@@ -22,6 +22,9 @@ class LocalIntegrator : public SceneIntegrator<N> {
                         RayCounters& counters) const override;
   SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                             RayCounters& counters) const override;
+  // The packet's shadow rays traced together, eight at a time (direct_lighting.h's ShadowPacket).
+  void LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
+                    RayCounters& counters) const override;
   bool startsFromHit() const override { return true; }
 
   // Shading of a known hit seen along ray, without fog (for tests and for integrators that
@@ -34,6 +37,9 @@ class LocalIntegrator : public SceneIntegrator<N> {
 
 
  private:
+  template <class Visibility>
+  SampledSpectrum<N> shadeWith(const Ray& ray, const Hit& hit, const SampledWavelengths<N>& w, Sampler& sampler,
+                               RayCounters& counters, const Visibility& visible) const;
   using SceneIntegrator<N>::scene_;
   using SceneIntegrator<N>::geometry_;
   using SceneIntegrator<N>::skip_;

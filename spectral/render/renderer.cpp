@@ -229,40 +229,52 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   bool found[8] = {};
   int count = 0;
 
-  // Shades the batch's samples in order and adds them to the film.
+  auto add = [&](const Pending& p, const Film::Prepared<N>& prep) {
+    if (single)
+      film.addPrepared(p.x - ox, p.y - oy, prep, 1.0f);
+    else
+      splat(film, ox, oy, *filter_, static_cast<float>(p.x) + p.offset[0], static_cast<float>(p.y) + p.offset[1], prep);
+  };
+  // Shades the batch's samples and adds them to the film: those of the per-surface or
+  // separable reduction one by one, then the others as one packet (LiFromPacket).
   auto flush = [&] {
     if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
+    std::array<PacketSample<N>, 8> full;  // the samples the full integrator shades
+    int which[8], m = 0;
     for (int k = 0; k < count; ++k) {
       Pending& p = batch[static_cast<size_t>(k)];
       const Ray& ray = rays[static_cast<size_t>(k)];
       const Hit* firstHit = packets && found[k] ? &hits[static_cast<size_t>(k)] : nullptr;
-      Film::Prepared<N> prep;
       // The per-surface reduction: the camera ray's first surface decides.
       const ReducedIntegrator<N>* one = reduced;
       // A flat material, or nothing at all (black, or the fog's colour alone).
       if (surface && (!firstHit || (firstHit->shape >= 0 && choice.flatShape[static_cast<size_t>(firstHit->shape)])))
         one = surface;
-      if (one) {
-        const float L1 = packets ? one->L1From(ray, firstHit, p.w, p.sampler, counters) : one->L1(ray, p.w, p.sampler, counters);
-        // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
-        const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
-        const float kf = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
-                             : 1.0f;
-        if (bins) {  // the bins take the samples
-          const SampledSpectrum<N> L = one->shape().sample(p.w) * L1;
-          prep = film.prepare(fog ? applyFog(L, fog->color.sample(p.w), kf) : L, p.w);
-        }
-        const Imath::V3f xyz = *separableXyz_ * L1;
-        prep.xyz = fog ? applyFog(xyz, *surfaceFogXyz_, kf) : xyz;
-      } else {
-        prep = film.prepare(packets ? integrator.LiFrom(ray, firstHit, p.w, p.sampler, counters)
-                                    : integrator.Li(ray, p.w, p.sampler, counters),
-                            p.w);
+      if (!one) {
+        full[static_cast<size_t>(m)] = {&ray, firstHit, &p.w, &p.sampler};
+        which[m++] = k;
+        continue;
       }
-      if (single)
-        film.addPrepared(p.x - ox, p.y - oy, prep, 1.0f);
+      const float L1 = packets ? one->L1From(ray, firstHit, p.w, p.sampler, counters) : one->L1(ray, p.w, p.sampler, counters);
+      // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
+      const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
+      const float kf = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
+                           : 1.0f;
+      Film::Prepared<N> prep;
+      if (bins) {  // the bins take the samples
+        const SampledSpectrum<N> L = one->shape().sample(p.w) * L1;
+        prep = film.prepare(fog ? applyFog(L, fog->color.sample(p.w), kf) : L, p.w);
+      }
+      const Imath::V3f xyz = *separableXyz_ * L1;
+      prep.xyz = fog ? applyFog(xyz, *surfaceFogXyz_, kf) : xyz;
+      add(p, prep);
+    }
+    if (m > 0) {
+      std::array<SampledSpectrum<N>, 8> L;
+      if (packets) integrator.LiFromPacket(full.data(), m, L.data(), counters);
       else
-        splat(film, ox, oy, *filter_, static_cast<float>(p.x) + p.offset[0], static_cast<float>(p.y) + p.offset[1], prep);
+        for (int i = 0; i < m; ++i) L[static_cast<size_t>(i)] = integrator.Li(*full[i].ray, *full[i].w, *full[i].sampler, counters);
+      for (int i = 0; i < m; ++i) add(batch[static_cast<size_t>(which[i])], film.prepare(L[static_cast<size_t>(i)], *full[i].w));
     }
     count = 0;
   };

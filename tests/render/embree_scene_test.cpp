@@ -223,3 +223,39 @@ TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
   for (int k = 0; k < 4; ++k) EXPECT_GT(kinds[k], 0) << "shape " << k << " never hit";
   EXPECT_GT(misses, 0);
 }
+
+// occluded8 against occluded, ray by ray, on every kind of shape, in packets of 1 to 8 segments
+// from points on a circle through the shapes (blocked) or ending before them (clear).
+TEST(EmbreeScene, PacketOfEightOccludesAsSingleRays) {
+  Scene s = withMaterial();
+  s.shapes.push_back(sphere({0, 0, 0}, 1));
+  s.shapes.push_back(build::plane({0, -1.5f, 0}, {0, 1, 0}, 0));
+  s.shapes.push_back(build::quad({1.5f, -1, -1}, {0, 2, 0}, {0, 0, 2}, 0));
+  s.shapes.push_back(build::box({-3, -1, -1}, {-2, 1, 1}, 0));
+  const EmbreeScene es(s);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 53; ++i) {
+    const float a = 0.12f * static_cast<float>(i);
+    const Imath::V3f from(6.0f * std::cos(a), 0.3f * static_cast<float>(i % 5) - 0.4f, 6.0f * std::sin(a));
+    const Imath::V3f to(-from.x * (0.5f + 0.1f * static_cast<float>(i % 3)), 0.8f - 0.5f * static_cast<float>(i % 4), -from.z);
+    Ray r;
+    r.origin = from;
+    r.dir = (to - from).normalized();
+    r.tmin = 0.0f;
+    r.tmax = (to - from).length() * (i % 2 ? 0.3f : 1.0f);  // the short ones end before every shape
+    rays.push_back(r);
+  }
+  int blocked = 0, clear = 0;
+  for (int count = 1; count <= 8; ++count)
+    for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
+      bool packet[8];
+      es.occluded8(&rays[start], count, packet);
+      for (int k = 0; k < count; ++k) {
+        const bool single = es.occluded(rays[start + static_cast<size_t>(k)]);
+        ASSERT_EQ(packet[k], single) << start + static_cast<size_t>(k);
+        (single ? blocked : clear) += 1;
+      }
+    }
+  EXPECT_GT(blocked, 0);
+  EXPECT_GT(clear, 0);
+}

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "spectral/render/embree_scene.h"
 #include "spectral/render/local_integrator.h"
@@ -212,4 +214,75 @@ TEST(Render, LocalIntegratorHandedTheHitGivesLi) {
   }
   EXPECT_EQ(misses, 1);
   EXPECT_EQ(hits, 2);
+}
+
+// LiFromPacket (integrator.h): the local integrator shading up to 8 camera samples with their
+// shadow rays traced together (ShadowPacket) gives what LiFrom gives for each, to the rounding
+// of a sum's order (a few ulps: relative 1e-6), and counts the same work. The scene has a point
+// in the sphere's shadow, misses, fog, an OpenGL material with a light's unshadowed ambient
+// part, and a 3 × 3-sample area light, so one point alone fills a packet before it is shaded.
+TEST(Render, LocalIntegratorPacketGivesLiFromEach) {
+  Scene s = exampleScene();
+  s.lights[1] = build::pointLight({1, 5, -2}, Spectrum::blackbody(3200).scaled(1e-5f));
+  s.lights[1].opengl.ambient = Spectrum::constant(0.02f);
+  s.lights.push_back(build::quadAreaLight({-2, 4, -2}, {1, 0, 0}, {0, 0, 1}, Spectrum::constant(3.0f), 9));
+  s.lights.push_back(build::pointLight({-3, 2, -4}, Spectrum::constant(2.0f)));
+  s.materials.push_back(build::material("gl", OpenGLModel{}, Spectrum::constant(0.5f), Spectrum::constant(0.3f), 20));
+  s.shapes.push_back(build::sphere({1.6f, 0.4f, -0.5f}, 0.4f, static_cast<int>(s.materials.size()) - 1));
+  Fog f;
+  f.color = Spectrum::constant(0.1f);
+  f.nearDistance = 2.0f;
+  f.farDistance = 20.0f;
+  s.fog = f;
+  const EmbreeScene geo(s);
+  const LocalIntegrator<8> integ(s, geo);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 37; ++i) {  // a fan over sphere, OpenGL sphere, floor (lit and in shadow) and sky
+    Ray r;
+    r.origin = {0, 1, -5};
+    r.dir = Imath::V3f(-0.5f + 0.05f * static_cast<float>(i), -0.45f + 0.06f * static_cast<float>(i % 11), 1).normalized();
+    rays.push_back(r);
+  }
+  int misses = 0, inShadow = 0;
+  for (int count = 1; count <= 8; ++count)
+    for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
+      Hit hits[8];
+      bool found[8];
+      SampledWavelengths<8> w[8];
+      std::vector<Sampler> a, b;
+      PacketSample<8> packet[8];
+      for (int k = 0; k < count; ++k) {
+        const auto i = static_cast<std::uint32_t>(start) + static_cast<std::uint32_t>(k);
+        found[k] = geo.intersect(rays[start + static_cast<size_t>(k)], hits[k]);
+        w[k] = SampledWavelengths<8>::sampleVisible(0.13f * static_cast<float>(i % 7));
+        a.emplace_back(3, i, 1, 0);
+        b.emplace_back(3, i, 1, 0);
+      }
+      for (int k = 0; k < count; ++k)
+        packet[k] = {&rays[start + static_cast<size_t>(k)], found[k] ? &hits[k] : nullptr, &w[k], &b[static_cast<size_t>(k)]};
+      RayCounters ca, cb;
+      SampledSpectrum<8> out[8];
+      integ.LiFromPacket(packet, count, out, cb);
+      for (int k = 0; k < count; ++k) {
+        const Ray& r = rays[start + static_cast<size_t>(k)];
+        const auto each = integ.LiFrom(r, found[k] ? &hits[k] : nullptr, w[k], a[static_cast<size_t>(k)], ca);
+        if (count == 1 && !found[k]) ++misses;
+        if (count == 1 && found[k]) {  // the point light hidden from this point?
+          const Imath::V3f P = hits[k].P + 1e-3f * hits[k].Ng.dot(r.dir) * -hits[k].Ng / std::fabs(hits[k].Ng.dot(r.dir));
+          Ray shadow;
+          shadow.origin = P;
+          shadow.dir = (Imath::V3f(1, 5, -2) - P).normalized();
+          shadow.tmin = 0.0f;
+          shadow.tmax = (Imath::V3f(1, 5, -2) - P).length();
+          inShadow += geo.occluded(shadow);
+        }
+        for (int i = 0; i < 8; ++i) EXPECT_NEAR(out[k][i], each[i], 1e-6f * std::max(1.0f, std::fabs(each[i]))) << start + k;
+      }
+      EXPECT_EQ(ca.shadow, cb.shadow);
+      EXPECT_EQ(ca.shadowSkipped, cb.shadowSkipped);
+      EXPECT_EQ(ca.shadingPoints, cb.shadingPoints);
+      EXPECT_EQ(ca.fogBlends, cb.fogBlends);
+    }
+  EXPECT_GT(misses, 0);
+  EXPECT_GT(inShadow, 0);
 }
