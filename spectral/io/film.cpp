@@ -17,11 +17,12 @@ namespace {
 // render shares it: building it costs 1 413 spectrum evaluations).
 std::vector<float> buildCmfTable(Observer o) {
   const double norm = 1.0 / cmfYIntegral(o);
-  // One extra knot (a copy of 830 nm) so that interpolation at exactly 830 nm needs no branch.
-  std::vector<float> t(3 * (kTableSize + 1));
+  // One extra knot (a copy of 830 nm) so that interpolation at exactly 830 nm needs no branch;
+  // x̄, ȳ, z̄ and a 0 per knot (CmfLookup::weightedSum loads a knot as one 16-byte record).
+  std::vector<float> t(4 * (kTableSize + 1), 0.0f);
   for (int i = 0; i <= kTableSize; ++i) {
     const float l = kLambdaMin + static_cast<float>(std::min(i, kTableSize - 1));
-    for (int a = 0; a < 3; ++a) t[3 * i + a] = static_cast<float>(cmf(o, a)(l) * norm);
+    for (int a = 0; a < 3; ++a) t[4 * i + a] = static_cast<float>(cmf(o, a)(l) * norm);
   }
   return t;
 }

@@ -2,6 +2,9 @@
 // spectral bins, and owns the conversion of what it holds to output images.
 #pragma once
 #include <Imath/ImathVec.h>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -40,12 +43,36 @@ class CmfLookup {
     if (!(f >= 0.0f && f <= kLambdaRange)) return Imath::V3f(0.0f);  // also rejects NaN
     const int i = static_cast<int>(f);
     const float t = f - static_cast<float>(i);
-    const float* a = &xyz_[3 * i];  // the table has one extra knot, so a[3..5] exists at 830 nm
-    return {a[0] + t * (a[3] - a[0]), a[1] + t * (a[4] - a[1]), a[2] + t * (a[5] - a[2])};
+    const float* a = &xyz_[4 * i];  // the table has one extra knot, so a[4..6] exists at 830 nm
+    return {a[0] + t * (a[4] - a[0]), a[1] + t * (a[5] - a[1]), a[2] + t * (a[6] - a[2])};
+  }
+  // Σ_i (*this)(lambda[i])·v[i] over n wavelengths, summed in order i (the film's sum per
+  // sample): the same values and the same float operations as the loop over operator(), with
+  // x̄, ȳ, z̄ of a knot in one 4-float record taken together where SSE is there.
+  Imath::V3f weightedSum(const float* lambda, const float* v, int n) const {
+#if defined(__SSE2__)
+    __m128 acc = _mm_setzero_ps();
+    for (int k = 0; k < n; ++k) {
+      const float f = lambda[k] - kLambdaMin;
+      const bool in = f >= 0.0f && f <= kLambdaRange;  // false for NaN
+      const int i = in ? static_cast<int>(f) : 0;
+      const __m128 t = _mm_set1_ps(f - static_cast<float>(i));
+      const __m128 a = _mm_loadu_ps(&xyz_[4 * i]), b = _mm_loadu_ps(&xyz_[4 * i + 4]);
+      const __m128 c = _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
+      acc = _mm_add_ps(acc, _mm_mul_ps(in ? c : _mm_setzero_ps(), _mm_set1_ps(v[k])));
+    }
+    alignas(16) float r[4];
+    _mm_store_ps(r, acc);
+    return {r[0], r[1], r[2]};
+#else
+    Imath::V3f acc(0.0f);
+    for (int k = 0; k < n; ++k) acc += (*this)(lambda[k]) * v[k];
+    return acc;
+#endif
   }
 
  private:
-  const float* xyz_;  // 3 per nm from kLambdaMin, one table per observer shared by all
+  const float* xyz_;  // x̄, ȳ, z̄, 0 per nm from kLambdaMin, one table per observer shared by all
 };
 
 // Not synchronised: threads may add samples concurrently only to distinct pixels (e.g. one tile
@@ -76,8 +103,7 @@ class Film {
     // the CMF look-ups are gathers, and g++ 12 does not vectorise this division once inlined.)
     std::array<float, N> v;
     for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
-    Imath::V3f xyz(0.0f);
-    for (int i = 0; i < N; ++i) xyz += cmf_(w.lambda[i]) * v[i];  // table look-ups: scalar
+    Imath::V3f xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N);
     if (opt_.spectralBins > 0) {
       const float s = weight / N;
       for (int i = 0; i < N; ++i)
@@ -100,8 +126,7 @@ class Film {
     Prepared<N> s;
     std::array<float, N> v;
     for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
-    for (int i = 0; i < N; ++i) s.xyz += cmf_(w.lambda[i]) * v[i];
-    s.xyz /= static_cast<float>(N);
+    s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) / static_cast<float>(N);
     if (opt_.spectralBins > 0)  // what only the bins read
       for (int i = 0; i < N; ++i) {
         s.lambda[i] = w.lambda[i];

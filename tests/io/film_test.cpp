@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "spectral/color/colorimetry.h"
@@ -232,4 +233,26 @@ TEST(Film, BadSizesAreErrors) {
   FilmOptions o{4, 4};
   o.spectralBins = -1;
   EXPECT_THROW(Film{o}, std::invalid_argument);
+}
+
+// CmfLookup::weightedSum is the loop Σ cmf(λ_i)·v_i over operator(), bit for bit: at knots,
+// between them, at both ends, outside the range and at NaN (0 there, as operator() gives, so
+// that FLT_MAX counts 0 but a NaN value stays NaN).
+TEST(Film, CmfWeightedSumIsTheLoopOverLookUps) {
+  const CmfLookup cmf(Observer::CIE1931_2deg);
+  const float lambda[] = {360.0f, 360.5f, 455.25f, 555.0f, 600.731f, 829.99f, 830.0f, 830.5f, 300.0f, NAN, 512.0f};
+  const float value[] = {1.0f, 2.5f, -0.75f, 3.0f, 1e-3f, 7.0f, 2.0f, std::numeric_limits<float>::max(), 5.0f, 1.0f, 0.5f};
+  for (int count = 1; count <= 9; ++count) {  // the first 9 entries (the last two: below)
+    Imath::V3f loop(0.0f);
+    for (int i = 0; i < count; ++i) loop += cmf(lambda[i]) * value[i];
+    const Imath::V3f sum = cmf.weightedSum(lambda, value, count);
+    EXPECT_EQ(sum.x, loop.x) << count;
+    EXPECT_EQ(sum.y, loop.y) << count;
+    EXPECT_EQ(sum.z, loop.z) << count;
+  }
+  const float nanValue[] = {1.0f, NAN};
+  EXPECT_TRUE(std::isnan(cmf.weightedSum(lambda + 3, nanValue, 2).y));
+  // NaN wavelengths contribute 0, like outside the range.
+  const Imath::V3f withNan = cmf.weightedSum(lambda + 9, value + 9, 2);
+  EXPECT_EQ(withNan.y, cmf(512.0f).y * 0.5f);
 }
