@@ -140,20 +140,33 @@ void BM_RendererPrimary(benchmark::State& state) {
 }
 BENCHMARK(BM_RendererPrimary)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
-// The same with every spectrum constant and the even wavelength grid: no transcendental
-// function per wavelength (Planck, the visible pdf), what is left is the renderer's structure.
-void BM_RendererPrimaryFlatSpectra(benchmark::State& state) {
+// The same with every spectrum constant and the even wavelength grid. Such a scene is
+// spectrally separable, so the wavelength skip shades it at one wavelength (scene_analysis.h):
+// this measures the skip. With the skip off (NoSkip), each sample is shaded at N constant
+// wavelengths: what is left is the renderer's structure without transcendental functions or
+// spectral tables.
+const Scene& flatScene() {
   static const Scene flat = [] {
     Scene s = benchScene();
     s.materials[0].ka = s.materials[0].kd = Spectrum::constant(0.3f);
     s.lights[1].intensity = Spectrum::constant(10.0f);
     return s;
   }();
+  return flat;
+}
+void BM_RendererPrimaryFlatSpectra(benchmark::State& state) {
   RenderOptions o = primaryOptions(static_cast<int>(state.range(0)));
   o.sampling = WavelengthSampling::Even;
-  timeRenderer(state, flat, o);
+  timeRenderer(state, flatScene(), o);
 }
 BENCHMARK(BM_RendererPrimaryFlatSpectra)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+void BM_RendererPrimaryFlatSpectraNoSkip(benchmark::State& state) {
+  RenderOptions o = primaryOptions(static_cast<int>(state.range(0)));
+  o.sampling = WavelengthSampling::Even;
+  o.skip.reduceWavelengths = false;
+  timeRenderer(state, flatScene(), o);
+}
+BENCHMARK(BM_RendererPrimaryFlatSpectraNoSkip)->Arg(8)->Unit(benchmark::kMillisecond);
 
 // The whole render() with TBB on all threads, 1 spp: absolute throughput.
 void BM_RenderAllThreads(benchmark::State& state) {
