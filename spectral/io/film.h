@@ -99,10 +99,10 @@ class Film {
   template <int N>
   void addSample(int x, int y, const SampledSpectrum<N>& L, const SampledWavelengths<N>& w, float weight = 1.0f) {
     const size_t p = static_cast<size_t>(y) * opt_.width + x;
-    // L/pdf per wavelength; terminated wavelengths (pdf 0) give 0 whatever L holds. (Scalar code:
-    // the CMF look-ups are gathers, and g++ 12 does not vectorise this division once inlined.)
+    // L/pdf per wavelength; terminated wavelengths (pdf 0) give 0 whatever L holds. (g++ 12 does
+    // not vectorise this division once inlined: quotients() does it with SSE.)
     std::array<float, N> v;
-    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
+    quotients(L, w, v);
     Imath::V3f xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N);
     if (opt_.spectralBins > 0) {
       const float s = weight / N;
@@ -125,7 +125,7 @@ class Film {
   Prepared<N> prepare(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) const {
     Prepared<N> s;
     std::array<float, N> v;
-    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
+    quotients(L, w, v);
     s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) / static_cast<float>(N);
     if (opt_.spectralBins > 0)  // what only the bins read
       for (int i = 0; i < N; ++i) {
@@ -191,6 +191,28 @@ class Film {
     q = q > kMax ? kMax : q;
     q = q < -kMax ? -kMax : q;  // NaN passes both: a NaN in L stays NaN
     return live ? q : 0.0f;
+  }
+  // v[i] = quotient(L[i], w.pdf[i]), four at a time where SSE is there (the same IEEE
+  // divisions and selects: the same bits).
+  template <int N>
+  static void quotients(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w, std::array<float, static_cast<size_t>(N)>& v) {
+#if defined(__SSE2__)
+    if constexpr (N % 4 == 0) {
+      const __m128 hiMax = _mm_set1_ps(std::numeric_limits<float>::max()), loMax = _mm_set1_ps(-std::numeric_limits<float>::max());
+      const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+      auto select = [](__m128 m, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); };
+      for (int i = 0; i < N; i += 4) {
+        const __m128 l = _mm_loadu_ps(&L.values()[static_cast<size_t>(i)]), pdf = _mm_loadu_ps(&w.pdf[static_cast<size_t>(i)]);
+        const __m128 live = _mm_cmpneq_ps(pdf, zero);  // true for a NaN pdf, as pdf != 0 is
+        __m128 q = _mm_div_ps(l, select(live, pdf, one));
+        q = select(_mm_cmpgt_ps(q, hiMax), hiMax, q);  // NaN compares false: stays NaN
+        q = select(_mm_cmplt_ps(q, loMax), loMax, q);
+        _mm_storeu_ps(&v[static_cast<size_t>(i)], _mm_and_ps(live, q));
+      }
+      return;
+    }
+#endif
+    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
   }
   void addToBin(size_t p, float lambda, float value);
   // x: a sample's (1/N)·Σ L·cmf/pdf, before its weight.

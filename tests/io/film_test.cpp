@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 
@@ -255,4 +257,41 @@ TEST(Film, CmfWeightedSumIsTheLoopOverLookUps) {
   // NaN wavelengths contribute 0, like outside the range.
   const Imath::V3f withNan = cmf.weightedSum(lambda + 9, value + 9, 2);
   EXPECT_EQ(withNan.y, cmf(512.0f).y * 0.5f);
+}
+
+// The film's L / pdf per wavelength (Film::quotients, SSE for N = 4, 8, 16): the rule of
+// film.h bit for bit — saturated at ±FLT_MAX, NaN kept, 0 where pdf = 0 whatever L holds.
+template <int N>
+void checkQuotients() {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const float Ls[] = {1.0f, -2.5f, 3e38f, -3e38f, INFINITY, -INFINITY, NAN, 0.0f, -0.0f, 7.25f, 1e-30f, 5.0f, 2.0f, NAN, 1.0f, 4.0f};
+  const float ps[] = {0.5f, 0.25f, 1e-3f, 1e-3f, 0.1f, 0.1f, 0.2f, 0.0f, 3.0f, 0.0f, 1e-10f, NAN, 0.0f, 0.0f, 3.0f, 0.125f};
+  FilmOptions o;
+  o.width = o.height = 1;
+  o.spectralBins = 4;
+  const Film film(o);
+  for (int shift = 0; shift < 16; shift += N > 1 ? 1 : 3) {
+    SampledSpectrum<N> L;
+    SampledWavelengths<N> w;
+    for (int i = 0; i < N; ++i) {
+      L[i] = Ls[(i + shift) % 16];
+      w.pdf[static_cast<size_t>(i)] = ps[(i + shift) % 16];
+      w.lambda[static_cast<size_t>(i)] = 400.0f + 10.0f * static_cast<float>(i);
+    }
+    const auto prep = film.prepare(L, w);
+    for (int i = 0; i < N; ++i) {
+      const float pdf = w.pdf[static_cast<size_t>(i)];
+      float q = pdf != 0.0f ? L[i] / pdf : 0.0f;
+      if (pdf != 0.0f) q = q > kMax ? kMax : (q < -kMax ? -kMax : q);
+      const float got = prep.value[static_cast<size_t>(i)] * static_cast<float>(N);
+      if (std::isnan(q)) EXPECT_TRUE(std::isnan(got)) << N << " " << i;
+      else EXPECT_EQ(std::bit_cast<std::uint32_t>(got), std::bit_cast<std::uint32_t>(q)) << N << " " << i << " " << got << " " << q;
+    }
+  }
+}
+TEST(Film, QuotientsSaturateKeepNanAndDropTerminated) {
+  checkQuotients<1>();
+  checkQuotients<4>();
+  checkQuotients<8>();
+  checkQuotients<16>();
 }
