@@ -174,16 +174,24 @@ TEST(EmbreeScene, DegenerateShapesAreNamedInTheError) {
   EXPECT_THROW(EmbreeScene{u}, std::invalid_argument);
 }
 
-// intersect8 against intersect, ray by ray, on every kind of shape (sphere and plane: user
-// geometry, the same double-precision code per ray, so the same hit exactly; quad and box mesh:
-// Embree's packet kernels, within 1e-5 of t and of the barycentrics, float rounding of the
-// same formulas), in packets of 1 to 8 rays, with misses among them.
-TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
+namespace {
+// One shape of each kind: sphere, plane, quad, box mesh (shape indices 0 … 3).
+Scene everyKindOfShape() {
   Scene s = withMaterial();
   s.shapes.push_back(sphere({0, 0, 0}, 1));
   s.shapes.push_back(build::plane({0, -1.5f, 0}, {0, 1, 0}, 0));
   s.shapes.push_back(build::quad({1.5f, -1, -1}, {0, 2, 0}, {0, 0, 2}, 0));
   s.shapes.push_back(build::box({-3, -1, -1}, {-2, 1, 1}, 0));
+  return s;
+}
+}  // namespace
+
+// intersect8 against intersect, ray by ray, on every kind of shape (sphere and plane: user
+// geometry, the same double-precision code per ray, so the same hit exactly; quad and box mesh:
+// Embree's packet kernels, within 1e-5 of t and of the barycentrics, float rounding of the
+// same formulas), in packets of 1 to 8 rays, with misses among them.
+TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
+  const Scene s = everyKindOfShape();
   const EmbreeScene es(s);
   std::vector<Ray> rays;
   for (int i = 0; i < 61; ++i) {  // a fan from (0, 0.5, -6): hits of every shape, misses above
@@ -227,11 +235,7 @@ TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
 // occluded8 against occluded, ray by ray, on every kind of shape, in packets of 1 to 8 segments
 // from points on a circle through the shapes (blocked) or ending before them (clear).
 TEST(EmbreeScene, PacketOfEightOccludesAsSingleRays) {
-  Scene s = withMaterial();
-  s.shapes.push_back(sphere({0, 0, 0}, 1));
-  s.shapes.push_back(build::plane({0, -1.5f, 0}, {0, 1, 0}, 0));
-  s.shapes.push_back(build::quad({1.5f, -1, -1}, {0, 2, 0}, {0, 0, 2}, 0));
-  s.shapes.push_back(build::box({-3, -1, -1}, {-2, 1, 1}, 0));
+  const Scene s = everyKindOfShape();
   const EmbreeScene es(s);
   std::vector<Ray> rays;
   for (int i = 0; i < 53; ++i) {
