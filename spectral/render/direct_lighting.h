@@ -1,8 +1,10 @@
 // The sum over the lights at a surface point, with shadow rays, for every integrator of the
-// ray-traced path (and without them for the scan-line path, spectral/raster): what reaches P from each light comes from the one light interface
-// (spectral/models/light_sources.h), what the surface makes of it from a term the integrator
-// passes (the local models, or Whitted's or Hall's light terms). Integrators only choose where
-// to evaluate a model; this file chooses which light samples need a shadow ray.
+// ray-traced path (and without them for the scan-line path, spectral/raster): what reaches P
+// from each light comes from the one light interface (spectral/models/light_sources.h), what the
+// surface makes of it from a term the integrator passes (the local models, or Whitted's or
+// Hall's light terms). Integrators only choose where to evaluate a model; this file chooses
+// which light samples need a shadow ray, and traces them one by one or, for several shading
+// points at once, eight at a time (ShadowPacket).
 //
 // A light sample gets no shadow ray (counted in RayCounters::shadowSkipped) when it cannot
 // contribute: its factor is 0 (outside a spot's cone or a goniometric table's range, behind an
