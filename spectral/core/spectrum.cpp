@@ -154,19 +154,6 @@ Spectrum Spectrum::sigmoid(SigmoidPolynomial p, float scale, std::shared_ptr<con
   return s;
 }
 
-namespace {
-
-// The grid's linear interpolation at lambda, which must lie in the visible range.
-inline float gridAt(const Spectrum::Grid& g, float lambda) {
-  const float x = (lambda - kLambdaMin) * g.invStep;
-  const size_t i = std::min(static_cast<size_t>(x), g.v.size() - 2);
-  const float t = x - static_cast<float>(i);
-  return g.v[i] + t * (g.v[i + 1] - g.v[i]);
-}
-inline bool visible(float lambda) { return lambda >= kLambdaMin && lambda <= kLambdaMax; }  // false for NaN
-
-}  // namespace
-
 float Spectrum::evalUnscaled(float lambda) const {
   if (grid_ && visible(lambda)) return gridAt(*grid_, lambda);
   switch (kind_) {

@@ -1,6 +1,7 @@
 // A continuous spectrum over wavelength (nm): the value scenes, materials and lights hold.
 // Evaluated pointwise, or at a set of sampled wavelengths.
 #pragma once
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +75,10 @@ class Spectrum {
   SampledSpectrum<N> sample(const SampledWavelengths<N>& w) const {
     if (kind_ == Kind::Constant) return SampledSpectrum<N>(constant_ * scale_);
     std::array<float, N> v;
+    if (grid_) {  // inline: every light and reflectance of a shading point goes through here
+      for (int i = 0; i < N; ++i) v[i] = scale_ * (visible(w.lambda[i]) ? gridAt(*grid_, w.lambda[i]) : evalUnscaled(w.lambda[i]));
+      return SampledSpectrum<N>(v);
+    }
     evalMany(w.lambda.data(), v.data(), N);
     return SampledSpectrum<N>(v);
   }
@@ -95,10 +100,18 @@ class Spectrum {
   //    (and a table that is zero outside its range covers the visible range), the table
   //    resampled on that grid: the same piecewise-linear function (to float rounding), found
   //    without a search. Other tables are evaluated at their knots.
-  struct Grid {  // (public for the evaluation helpers of spectrum.cpp)
+  struct Grid {
     float invStep = 0.0f;
     std::vector<float> v;  // at kLambdaMin + i / invStep, i = 0 … v.size() − 1 (the last at kLambdaMax)
   };
+  // The grid's linear interpolation at lambda, which must lie in the visible range.
+  static float gridAt(const Grid& g, float lambda) {
+    const float x = (lambda - kLambdaMin) * g.invStep;
+    const size_t i = std::min(static_cast<size_t>(x), g.v.size() - 2);
+    const float t = x - static_cast<float>(i);
+    return g.v[i] + t * (g.v[i + 1] - g.v[i]);
+  }
+  static bool visible(float lambda) { return lambda >= kLambdaMin && lambda <= kLambdaMax; }  // false for NaN
 
  private:
   float evalUnscaled(float lambda) const;

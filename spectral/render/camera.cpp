@@ -43,13 +43,5 @@ PinholeCamera::PinholeCamera(const Camera& c) : position_(c.position), width_(c.
   tanHalfX_ = tanHalfY_ * static_cast<float>(c.width) / static_cast<float>(c.height);
 }
 
-Ray PinholeCamera::generateRay(float px, float py) const {
-  const float sx = (2.0f * px / static_cast<float>(width_) - 1.0f) * tanHalfX_;
-  const float sy = (1.0f - 2.0f * py / static_cast<float>(height_)) * tanHalfY_;
-  Ray r;
-  r.origin = position_;
-  r.dir = (forward_ + sx * right_ + sy * up_).normalized();
-  return r;
-}
 
 }  // namespace spectral

@@ -17,8 +17,16 @@ class PinholeCamera {
   int height() const { return height_; }
 
   // The ray through the film point (px, py), in pixels from the image's top-left corner
-  // (pixel (x, y) covers [x, x+1) × [y, y+1)). The direction is unit length.
-  Ray generateRay(float px, float py) const;
+  // (pixel (x, y) covers [x, x+1) × [y, y+1)). The direction is unit length. (Inline: one per
+  // camera sample.)
+  Ray generateRay(float px, float py) const {
+    const float sx = (2.0f * px / static_cast<float>(width_) - 1.0f) * tanHalfX_;
+    const float sy = (1.0f - 2.0f * py / static_cast<float>(height_)) * tanHalfY_;
+    Ray r;
+    r.origin = position_;
+    r.dir = (forward_ + sx * right_ + sy * up_).normalized();
+    return r;
+  }
 
   const Imath::V3f& position() const { return position_; }
   const Imath::V3f& forward() const { return forward_; }

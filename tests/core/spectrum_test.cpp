@@ -85,8 +85,9 @@ TEST(Spectrum, TablesOnAGridEvaluateAsTheirKnots) {
     knots.zeroOutside = c.zeroOutside;
     for (float l = 340.0f; l <= 850.0f; l += 0.0731f) EXPECT_NEAR(s(l), knots.eval(l), 1e-6f) << l;
     // At the knots exactly where they are grid points in float too (1 and 0.5 nm grids).
-    if (c.step != 0.1f)
+    if (c.step != 0.1f) {
       for (float l : c.lambda) EXPECT_EQ(s(l), knots.eval(l)) << l;
+    }
     // The renderer's path (evalMany) gives the same values.
     std::array<float, 8> ls{360.0f, 399.5f, 400.0f, 455.55f, 600.0f, 699.99f, 829.9f, 830.0f}, out{};
     s.evalMany(ls.data(), out.data(), 8);
