@@ -88,10 +88,16 @@ TEST(Spectrum, TablesOnAGridEvaluateAsTheirKnots) {
     if (c.step != 0.1f) {
       for (float l : c.lambda) EXPECT_EQ(s(l), knots.eval(l)) << l;
     }
-    // The renderer's path (evalMany) gives the same values.
+    // The renderer's paths (sample, evalMany) give the same values.
     std::array<float, 8> ls{360.0f, 399.5f, 400.0f, 455.55f, 600.0f, 699.99f, 829.9f, 830.0f}, out{};
     s.evalMany(ls.data(), out.data(), 8);
-    for (int i = 0; i < 8; ++i) EXPECT_EQ(out[i], s(ls[i])) << ls[i];
+    SampledWavelengths<8> w;
+    w.lambda = ls;
+    const SampledSpectrum<8> sampled = s.sample(w);
+    for (int i = 0; i < 8; ++i) {
+      EXPECT_EQ(out[i], s(ls[i])) << ls[i];
+      EXPECT_EQ(sampled[i], s(ls[i])) << ls[i];
+    }
   }
 }
 
