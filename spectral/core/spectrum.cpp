@@ -170,7 +170,7 @@ float Spectrum::evalUnscaled(float lambda) const {
 
 void Spectrum::evalMany(const float* lambda, float* out, int n) const {
   if (grid_) {
-    for (int i = 0; i < n; ++i) out[i] = scale_ * (visible(lambda[i]) ? gridAt(*grid_, lambda[i]) : evalUnscaled(lambda[i]));
+    evalGrid(lambda, out, n);
     return;
   }
   switch (kind_) {

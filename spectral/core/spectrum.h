@@ -75,11 +75,8 @@ class Spectrum {
   SampledSpectrum<N> sample(const SampledWavelengths<N>& w) const {
     if (kind_ == Kind::Constant) return SampledSpectrum<N>(constant_ * scale_);
     std::array<float, N> v;
-    if (grid_) {  // inline: every light and reflectance of a shading point goes through here
-      for (int i = 0; i < N; ++i) v[i] = scale_ * (visible(w.lambda[i]) ? gridAt(*grid_, w.lambda[i]) : evalUnscaled(w.lambda[i]));
-      return SampledSpectrum<N>(v);
-    }
-    evalMany(w.lambda.data(), v.data(), N);
+    if (grid_) evalGrid(w.lambda.data(), v.data(), N);  // inline: every light and reflectance of a shading point
+    else evalMany(w.lambda.data(), v.data(), N);
     return SampledSpectrum<N>(v);
   }
   // out[i] = (*this)(lambda[i]) for i < n: the kind dispatched once for all n.
@@ -115,6 +112,10 @@ class Spectrum {
 
  private:
   float evalUnscaled(float lambda) const;
+  // evalMany for a spectrum with a grid.
+  void evalGrid(const float* lambda, float* out, int n) const {
+    for (int i = 0; i < n; ++i) out[i] = scale_ * (visible(lambda[i]) ? gridAt(*grid_, lambda[i]) : evalUnscaled(lambda[i]));
+  }
 
   Kind kind_ = Kind::Constant;
   float scale_ = 1.0f;

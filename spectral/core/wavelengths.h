@@ -39,10 +39,9 @@ inline double analyticSample(double u) {
 }
 struct Table {
   std::array<float, kKnots + 1> lambda{};  // the inverse CDF at u = k/kKnots
-  std::array<float, kKnots> pdf{};         // the density on [lambda[k], lambda[k+1])
-  // Segment k as one 16-byte record, for the renderer's draws: one cache line per wavelength.
+  // Segment k, [lambda[k], lambda[k+1]), as one 16-byte record: one cache line per draw.
   struct Segment {
-    float lambda, width, pdf, unused;  // lambda[k], lambda[k+1] − lambda[k], pdf[k]
+    float lambda, width, pdf, unused;  // lambda[k], lambda[k+1] − lambda[k], the density on it
   };
   std::array<Segment, kKnots> segment{};
 };
@@ -52,22 +51,32 @@ inline const Table& table() {
     for (int k = 0; k <= kKnots; ++k) r.lambda[k] = static_cast<float>(analyticSample(static_cast<double>(k) / kKnots));
     r.lambda[0] = kLambdaMin;
     r.lambda[kKnots] = kLambdaMax;
-    for (int k = 0; k < kKnots; ++k) r.pdf[k] = 1.0f / (kKnots * (r.lambda[k + 1] - r.lambda[k]));
-    for (int k = 0; k < kKnots; ++k) r.segment[k] = {r.lambda[k], r.lambda[k + 1] - r.lambda[k], r.pdf[k], 0.0f};
+    for (int k = 0; k < kKnots; ++k)
+      r.segment[k] = {r.lambda[k], r.lambda[k + 1] - r.lambda[k], 1.0f / (kKnots * (r.lambda[k + 1] - r.lambda[k])), 0.0f};
     return r;
   }();
   return t;
 }
-// λ for u in [0, 1) from table t, and its density in density. No branch: the renderer draws N
-// of these per sample, with u spread over [0, 1) (a mispredicted branch costs more than the look-up).
-inline float sampleFrom(const Table& t, float u, float& density) {
-  const float x = u * kKnots;
+// u in [0, 1) as its segment k and its place f in [0, 1) inside it. No branch (draws with u spread
+// over [0, 1) would mispredict it).
+inline void locate(float u, int& k, float& f) {
+  const float x = u * kKnots;  // exact: a power-of-two scaling
   const int i = static_cast<int>(x);
-  const int k = i < kKnots - 1 ? i : kKnots - 1;
-  const float f = x - static_cast<float>(k);
-  density = t.pdf[k];
-  const float l = t.lambda[k] + f * (t.lambda[k + 1] - t.lambda[k]);
+  k = i < kKnots - 1 ? i : kKnots - 1;
+  f = x - static_cast<float>(k);
+}
+// λ at place f of segment s, and its density in density.
+inline float at(const Table::Segment& s, float f, float& density) {
+  density = s.pdf;
+  const float l = s.lambda + f * s.width;
   return l < kLambdaMax ? l : kLambdaMax;
+}
+// λ for u in [0, 1) from table t, and its density in density.
+inline float sampleFrom(const Table& t, float u, float& density) {
+  int k;
+  float f;
+  locate(u, k, f);
+  return at(t.segment[static_cast<size_t>(k)], f, density);
 }
 inline float sample(float u, float* density = nullptr) {
   float d;
@@ -81,7 +90,7 @@ inline float pdf(float lambda) {
   const Table& t = table();
   const auto it = std::upper_bound(t.lambda.begin(), t.lambda.end(), lambda);
   const int k = std::clamp(static_cast<int>(it - t.lambda.begin()) - 1, 0, kKnots - 1);
-  return t.pdf[k];
+  return t.segment[static_cast<size_t>(k)].pdf;
 }
 }  // namespace visible_pdf
 
@@ -119,16 +128,12 @@ struct SampledWavelengths {
     static_assert(visible_pdf::kKnots % N == 0, "the rotated draws must land on the table's segments alike");
     SampledWavelengths w;
     const visible_pdf::Table& t = visible_pdf::table();
-    const float x = u * visible_pdf::kKnots;  // exact: a power-of-two scaling
-    const int i0 = static_cast<int>(x);
-    const int k0 = i0 < visible_pdf::kKnots - 1 ? i0 : visible_pdf::kKnots - 1;
-    const float f = x - static_cast<float>(k0);
-    for (int i = 0; i < N; ++i) {
-      const auto& seg = t.segment[static_cast<size_t>((k0 + i * (visible_pdf::kKnots / N)) & (visible_pdf::kKnots - 1))];
-      const float l = seg.lambda + f * seg.width;
-      w.lambda[i] = l < kLambdaMax ? l : kLambdaMax;
-      w.pdf[i] = seg.pdf;
-    }
+    int k0;
+    float f;
+    visible_pdf::locate(u, k0, f);
+    for (int i = 0; i < N; ++i)
+      w.lambda[i] = visible_pdf::at(t.segment[static_cast<size_t>((k0 + i * (visible_pdf::kKnots / N)) & (visible_pdf::kKnots - 1))],
+                                    f, w.pdf[i]);
     return w;
   }
   // Deterministic evenly spaced set: with offset = (s + 0.5)/S over S samples per pixel, all N·S

@@ -193,20 +193,17 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
         ++counters.shadowSkipped;
         continue;
       }
+      auto brings = [&] {  // what the sample brings when its shadow ray is clear
+        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+        return term.direct(lc, spectra) * s.factor;
+      };
       if constexpr (defersVisibility<Visibility>) {
         ++counters.shadow;
-        if (!contributes) {  // traced all the same (the skip is off), as EmbreeVisibility would
-          visible.packet.add(shadow, SampledSpectrum<N>(0.0f), visible.sum);
-          continue;
-        }
-        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
-        visible.packet.add(shadow, term.direct(lc, spectra) * s.factor, visible.sum);
-        continue;
+        // One that cannot contribute is traced all the same (the skip is off), as EmbreeVisibility would.
+        visible.packet.add(shadow, contributes ? brings() : SampledSpectrum<N>(0.0f), visible.sum);
       } else {
-        if (!visible(shadow, counters) || !contributes) continue;
+        if (visible(shadow, counters) && contributes) L += brings();
       }
-      if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
-      L += term.direct(lc, spectra) * s.factor;
     }
   }
   return L;

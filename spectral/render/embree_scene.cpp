@@ -424,6 +424,9 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
 }
 
 namespace {
+// Embree's verdict on an occlusion query: it sets tfar to −∞ when something blocks the ray.
+bool blockedTfar(float tfar) { return tfar < 0.0f && std::isinf(tfar); }
+
 // Lanes k < count of a packet from rays[k], the others repeating the first ray, masked off.
 void fillRay8(const Ray* rays, int count, RTCRay8& p, int* valid) {
   for (int k = 0; k < 8; ++k) {
@@ -473,7 +476,7 @@ void EmbreeScene::occluded8(const Ray* rays, int count, bool* blocked) const {
   alignas(32) RTCRay8 p;
   fillRay8(rays, count, p, valid);
   if (count > 0) rtcOccluded8(valid, impl_->scene, &ctx, &p);
-  for (int k = 0; k < count; ++k) blocked[k] = p.tfar[k] < 0.0f && std::isinf(p.tfar[k]);
+  for (int k = 0; k < count; ++k) blocked[k] = blockedTfar(p.tfar[k]);
 }
 
 void EmbreeScene::finishHit(const Ray& ray, unsigned geomID, unsigned prim, float t, float hu, float hv, Hit& hit) const {
@@ -553,7 +556,7 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   RTCRay r;
   fillRay(ray, r);
   rtcOccluded1(impl_->scene, &ctx, &r);
-  return r.tfar < 0.0f && std::isinf(r.tfar);
+  return blockedTfar(r.tfar);
 }
 
 RTCScene EmbreeScene::handle() const { return impl_->scene; }

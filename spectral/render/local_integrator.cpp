@@ -27,9 +27,13 @@ SampledSpectrum<N> LocalIntegrator<N>::Li(const Ray& ray, const SampledWavelengt
 template <int N>
 SampledSpectrum<N> LocalIntegrator<N>::LiFrom(const Ray& ray, const Hit* hit, const SampledWavelengths<N>& w,
                                               Sampler& sampler, RayCounters& counters) const {
-  if (!hit) return this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), w, counters);
-  const SampledSpectrum<N> L = shade(ray, *hit, w, sampler, counters);
-  return this->fog(L, hit->t * ray.dir.length(), w, counters);
+  return fogged(ray, hit, hit ? shade(ray, *hit, w, sampler, counters) : SampledSpectrum<N>(0.0f), w, counters);
+}
+
+template <int N>
+SampledSpectrum<N> LocalIntegrator<N>::fogged(const Ray& ray, const Hit* hit, const SampledSpectrum<N>& L,
+                                              const SampledWavelengths<N>& w, RayCounters& counters) const {
+  return this->fog(L, hit ? hit->t * ray.dir.length() : std::numeric_limits<float>::infinity(), w, counters);
 }
 
 template <int N>
@@ -51,8 +55,7 @@ void LocalIntegrator<N>::LiFromPacket(const PacketSample<N>* samples, int count,
   packet.trace();
   for (int k = 0; k < count; ++k) {
     const PacketSample<N>& s = samples[k];
-    out[k] = s.first ? this->fog(out[k] + lit[k], s.first->t * s.ray->dir.length(), *s.w, counters)
-                     : this->fog(SampledSpectrum<N>(0.0f), std::numeric_limits<float>::infinity(), *s.w, counters);
+    out[k] = fogged(*s.ray, s.first, s.first ? out[k] + lit[k] : SampledSpectrum<N>(0.0f), *s.w, counters);
   }
 }
 

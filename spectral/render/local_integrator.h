@@ -37,6 +37,9 @@ class LocalIntegrator : public SceneIntegrator<N> {
 
 
  private:
+  // L with the fog of the camera ray's length to its hit (none: infinite).
+  SampledSpectrum<N> fogged(const Ray& ray, const Hit* hit, const SampledSpectrum<N>& L, const SampledWavelengths<N>& w,
+                            RayCounters& counters) const;
   template <class Visibility>
   SampledSpectrum<N> shadeWith(const Ray& ray, const Hit& hit, const SampledWavelengths<N>& w, Sampler& sampler,
                                RayCounters& counters, const Visibility& visible) const;
