@@ -5,6 +5,9 @@
 #include <memory>
 #include <string>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "sampled_spectrum.h"
 #include "wavelengths.h"
@@ -74,6 +77,19 @@ class Spectrum {
   template <int N>
   SampledSpectrum<N> sample(const SampledWavelengths<N>& w) const {
     if (kind_ == Kind::Constant) return SampledSpectrum<N>(constant_ * scale_);
+#if defined(__SSE2__)
+    // Four at a time, computed in registers: the scalar loop's stores, read back as vectors by
+    // the first operation on the result, stalled store forwarding (perf, bench_render).
+    if constexpr (N % 4 == 0) {
+      if (grid_) {
+        SampledSpectrum<N> r;
+        for (int i = 0; i < N; i += 4)
+          if (!gridAt4(&w.lambda[static_cast<size_t>(i)], &r[i]))
+            for (int j = i; j < i + 4; ++j) r[j] = scale_ * evalUnscaled(w.lambda[static_cast<size_t>(j)]);
+        return r;
+      }
+    }
+#endif
     std::array<float, N> v;
     if (grid_) evalGrid(w.lambda.data(), v.data(), N);  // inline: every light and reflectance of a shading point
     else evalMany(w.lambda.data(), v.data(), N);
@@ -112,6 +128,28 @@ class Spectrum {
 
  private:
   float evalUnscaled(float lambda) const;
+#if defined(__SSE2__)
+  // out[0..3] = (*this)(lambda[0..3]) by the grid, with gridAt's operations in the same order (so
+  // the same bits), when all four lie in the visible range; false, with nothing written, if not.
+  bool gridAt4(const float* lambda, float* out) const {
+    const Grid& g = *grid_;
+    const __m128 l = _mm_loadu_ps(lambda);
+    const __m128 inside = _mm_and_ps(_mm_cmpge_ps(l, _mm_set1_ps(kLambdaMin)), _mm_cmple_ps(l, _mm_set1_ps(kLambdaMax)));
+    if (_mm_movemask_ps(inside) != 0xF) return false;  // NaN compares false
+    const __m128 x = _mm_mul_ps(_mm_sub_ps(l, _mm_set1_ps(kLambdaMin)), _mm_set1_ps(g.invStep));
+    __m128i k = _mm_cvttps_epi32(x);  // x ≥ 0: truncation as static_cast<size_t>
+    const __m128i last = _mm_set1_epi32(static_cast<int>(g.v.size()) - 2);
+    const __m128i over = _mm_cmpgt_epi32(k, last);
+    k = _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, k));
+    const __m128 t = _mm_sub_ps(x, _mm_cvtepi32_ps(k));
+    const float* v = g.v.data();
+    const int k0 = _mm_cvtsi128_si32(k), k1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1)),
+              k2 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 2)), k3 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 3));
+    const __m128 a = _mm_setr_ps(v[k0], v[k1], v[k2], v[k3]), b = _mm_setr_ps(v[k0 + 1], v[k1 + 1], v[k2 + 1], v[k3 + 1]);
+    _mm_storeu_ps(out, _mm_mul_ps(_mm_set1_ps(scale_), _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)))));
+    return true;
+  }
+#endif
   // evalMany for a spectrum with a grid.
   void evalGrid(const float* lambda, float* out, int n) const {
     for (int i = 0; i < n; ++i) out[i] = scale_ * (visible(lambda[i]) ? gridAt(*grid_, lambda[i]) : evalUnscaled(lambda[i]));

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 namespace spectral {
 
@@ -78,6 +81,36 @@ inline float sampleFrom(const Table& t, float u, float& density) {
   locate(u, k, f);
   return at(t.segment[static_cast<size_t>(k)], f, density);
 }
+// The segments of N rotated draws u + i/N in lane order, for SampledWavelengths<N>::sampleVisible:
+// a draw in segment k₀ = r + q·kKnots/N (r < kKnots/N) has its N lanes in segments
+// r + ((q + i) mod N)·kKnots/N, which row r holds at entries q … q + N − 1 (each row twice over,
+// so that no lane wraps): the N lanes are read as consecutive floats, not gathered one by one.
+template <int N>
+struct RotatedSegments {
+  static_assert(kKnots % N == 0, "the rotated draws must land on the table's segments alike");
+  static constexpr int kRows = kKnots / N;
+  struct Row {
+    alignas(16) std::array<float, 2 * N> lambda, width, pdf;
+  };
+  std::array<Row, kRows> row;
+};
+template <int N>
+const RotatedSegments<N>& rotatedSegments() {
+  static const RotatedSegments<N> t = [] {
+    RotatedSegments<N> r;
+    const Table& s = table();
+    for (int k = 0; k < RotatedSegments<N>::kRows; ++k)
+      for (int j = 0; j < 2 * N; ++j) {
+        const Table::Segment& g = s.segment[static_cast<size_t>(k + (j % N) * RotatedSegments<N>::kRows)];
+        auto& row = r.row[static_cast<size_t>(k)];
+        row.lambda[static_cast<size_t>(j)] = g.lambda;
+        row.width[static_cast<size_t>(j)] = g.width;
+        row.pdf[static_cast<size_t>(j)] = g.pdf;
+      }
+    return r;
+  }();
+  return t;
+}
 inline float sample(float u, float* density = nullptr) {
   float d;
   const float l = sampleFrom(table(), u, d);
@@ -123,17 +156,33 @@ struct SampledWavelengths {
     return w;
   }
   // The N rotated draws u + i/N fall at the same place x − k₀ inside their table segments
-  // (kKnots is a multiple of N): the segment index is found once and stepped by kKnots/N.
+  // (kKnots is a multiple of N): the segment index is found once, and the N segments are
+  // consecutive entries of a row of visible_pdf::rotatedSegments. Each lane is
+  // visible_pdf::sample(rotated(u, i)) to the bit (wavelengths_test.cpp).
   static SampledWavelengths sampleVisible(float u) {
-    static_assert(visible_pdf::kKnots % N == 0, "the rotated draws must land on the table's segments alike");
+    using Rows = visible_pdf::RotatedSegments<N>;
     SampledWavelengths w;
-    const visible_pdf::Table& t = visible_pdf::table();
     int k0;
     float f;
     visible_pdf::locate(u, k0, f);
-    for (int i = 0; i < N; ++i)
-      w.lambda[i] = visible_pdf::at(t.segment[static_cast<size_t>((k0 + i * (visible_pdf::kKnots / N)) & (visible_pdf::kKnots - 1))],
-                                    f, w.pdf[i]);
+    const typename Rows::Row& row = visible_pdf::rotatedSegments<N>().row[static_cast<size_t>(k0 % Rows::kRows)];
+    const size_t q = static_cast<size_t>(k0 / Rows::kRows);
+#if defined(__SSE2__)
+    if constexpr (N % 4 == 0) {
+      const __m128 fv = _mm_set1_ps(f), top = _mm_set1_ps(kLambdaMax);
+      for (size_t i = 0; i < N; i += 4) {
+        const __m128 l = _mm_add_ps(_mm_loadu_ps(&row.lambda[q + i]), _mm_mul_ps(fv, _mm_loadu_ps(&row.width[q + i])));
+        _mm_storeu_ps(&w.lambda[i], _mm_min_ps(l, top));  // l < max ? l : max, as visible_pdf::at
+        _mm_storeu_ps(&w.pdf[i], _mm_loadu_ps(&row.pdf[q + i]));
+      }
+      return w;
+    }
+#endif
+    for (size_t i = 0; i < N; ++i) {
+      const float l = row.lambda[q + i] + f * row.width[q + i];
+      w.lambda[i] = l < kLambdaMax ? l : kLambdaMax;
+      w.pdf[i] = row.pdf[q + i];
+    }
     return w;
   }
   // Deterministic evenly spaced set: with offset = (s + 0.5)/S over S samples per pixel, all N·S

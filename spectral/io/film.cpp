@@ -14,16 +14,22 @@ constexpr int kTableSize = static_cast<int>(kLambdaRange) + 1;  // 360..830 at 1
 
 namespace {
 // The 1 nm table of an observer, built once per process (every film and every tile window of a
-// render shares it: building it costs 1 413 spectrum evaluations).
+// render shares it: building it costs 1 413 spectrum evaluations). One 8-float record per knot i:
+// x̄, ȳ, z̄, 0 at λ_i and their steps to the next knot (0 at 830 nm), so that interpolation at
+// exactly 830 nm needs no branch and weightedSum loads a knot's record in two 16-byte loads; a
+// last record of zeros, which weightedSum reads for a wavelength outside the table.
 std::vector<float> buildCmfTable(Observer o) {
   const double norm = 1.0 / cmfYIntegral(o);
-  // One extra knot (a copy of 830 nm) so that interpolation at exactly 830 nm needs no branch;
-  // x̄, ȳ, z̄ and a 0 per knot (CmfLookup::weightedSum loads a knot as one 16-byte record).
-  std::vector<float> t(4 * (kTableSize + 1), 0.0f);
-  for (int i = 0; i <= kTableSize; ++i) {
-    const float l = kLambdaMin + static_cast<float>(std::min(i, kTableSize - 1));
-    for (int a = 0; a < 3; ++a) t[4 * i + a] = static_cast<float>(cmf(o, a)(l) * norm);
-  }
+  std::vector<float> v(3 * kTableSize);
+  for (int i = 0; i < kTableSize; ++i)
+    for (int a = 0; a < 3; ++a) v[static_cast<size_t>(3 * i + a)] = static_cast<float>(cmf(o, a)(kLambdaMin + static_cast<float>(i)) * norm);
+  std::vector<float> t(8 * (kTableSize + 1), 0.0f);
+  for (int i = 0; i < kTableSize; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const float here = v[static_cast<size_t>(3 * i + a)];
+      t[static_cast<size_t>(8 * i + a)] = here;
+      t[static_cast<size_t>(8 * i + 4 + a)] = i + 1 < kTableSize ? v[static_cast<size_t>(3 * (i + 1) + a)] - here : 0.0f;
+    }
   return t;
 }
 }  // namespace

@@ -3,7 +3,7 @@
 #pragma once
 #include <Imath/ImathVec.h>
 #if defined(__SSE2__)
-#include <xmmintrin.h>
+#include <emmintrin.h>
 #endif
 
 #include <algorithm>
@@ -43,27 +43,40 @@ class CmfLookup {
     if (!(f >= 0.0f && f <= kLambdaRange)) return Imath::V3f(0.0f);  // also rejects NaN
     const int i = static_cast<int>(f);
     const float t = f - static_cast<float>(i);
-    const float* a = &xyz_[4 * i];  // the table has one extra knot, so a[4..6] exists at 830 nm
-    return {a[0] + t * (a[4] - a[0]), a[1] + t * (a[5] - a[1]), a[2] + t * (a[6] - a[2])};
+    const float* a = &xyz_[8 * i];  // x̄, ȳ, z̄ at knot i, then the steps to knot i + 1
+    return {a[0] + t * a[4], a[1] + t * a[5], a[2] + t * a[6]};
   }
   // Σ_i (*this)(lambda[i])·v[i] over n wavelengths, summed in order i (the film's sum per
-  // sample): the same values and the same float operations as the loop over operator(), with
-  // x̄, ȳ, z̄ of a knot in one 4-float record taken together where SSE is there.
+  // sample): the same values and the same float operations as the loop over operator(). With
+  // SSE, four wavelengths' knots and fractions are found together and a knot's x̄, ȳ, z̄ are
+  // interpolated as one vector; a wavelength outside the table reads the table's zero record.
   Imath::V3f weightedSum(const float* lambda, const float* v, int n) const {
 #if defined(__SSE2__)
     __m128 acc = _mm_setzero_ps();
-    for (int k = 0; k < n; ++k) {
-      const float f = lambda[k] - kLambdaMin;
-      const bool in = f >= 0.0f && f <= kLambdaRange;  // false for NaN
-      const int i = in ? static_cast<int>(f) : 0;
-      const __m128 t = _mm_set1_ps(f - static_cast<float>(i));
-      const __m128 a = _mm_loadu_ps(&xyz_[4 * i]), b = _mm_loadu_ps(&xyz_[4 * i + 4]);
-      const __m128 c = _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
-      acc = _mm_add_ps(acc, _mm_mul_ps(in ? c : _mm_setzero_ps(), _mm_set1_ps(v[k])));
+    int k = 0;
+    for (; k + 4 <= n; k += 4) {
+      const __m128 f = _mm_sub_ps(_mm_loadu_ps(lambda + k), _mm_set1_ps(kLambdaMin));
+      const __m128 in = _mm_and_ps(_mm_cmpge_ps(f, _mm_setzero_ps()), _mm_cmple_ps(f, _mm_set1_ps(kLambdaRange)));  // false for NaN
+      const __m128i inside = _mm_castps_si128(in);
+      const __m128i i = _mm_or_si128(_mm_and_si128(inside, _mm_cvttps_epi32(f)), _mm_andnot_si128(inside, _mm_set1_epi32(kZeroRecord)));
+      const __m128 t = _mm_and_ps(in, _mm_sub_ps(f, _mm_cvtepi32_ps(i)));
+      const __m128 w = _mm_loadu_ps(v + k);
+      alignas(16) int knot[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(knot), i);
+      auto lane = [&](const float* a, __m128 tl, __m128 wl) {
+        const __m128 c = _mm_add_ps(_mm_loadu_ps(a), _mm_mul_ps(tl, _mm_loadu_ps(a + 4)));
+        acc = _mm_add_ps(acc, _mm_mul_ps(c, wl));
+      };
+      lane(&xyz_[8 * knot[0]], _mm_shuffle_ps(t, t, 0x00), _mm_shuffle_ps(w, w, 0x00));
+      lane(&xyz_[8 * knot[1]], _mm_shuffle_ps(t, t, 0x55), _mm_shuffle_ps(w, w, 0x55));
+      lane(&xyz_[8 * knot[2]], _mm_shuffle_ps(t, t, 0xAA), _mm_shuffle_ps(w, w, 0xAA));
+      lane(&xyz_[8 * knot[3]], _mm_shuffle_ps(t, t, 0xFF), _mm_shuffle_ps(w, w, 0xFF));
     }
     alignas(16) float r[4];
     _mm_store_ps(r, acc);
-    return {r[0], r[1], r[2]};
+    Imath::V3f sum(r[0], r[1], r[2]);
+    for (; k < n; ++k) sum += (*this)(lambda[k]) * v[k];
+    return sum;
 #else
     Imath::V3f acc(0.0f);
     for (int k = 0; k < n; ++k) acc += (*this)(lambda[k]) * v[k];
@@ -72,6 +85,7 @@ class CmfLookup {
   }
 
  private:
+  static constexpr int kZeroRecord = static_cast<int>(kLambdaRange) + 1;  // after the 471 knots
   const float* xyz_;  // x̄, ȳ, z̄, 0 per nm from kLambdaMin, one table per observer shared by all
 };
 
@@ -109,7 +123,7 @@ class Film {
       for (int i = 0; i < N; ++i)
         if (v[i] != 0.0f) addToBin(p, w.lambda[i], s * v[i]);
     }
-    xyz /= static_cast<float>(N);
+    xyz *= inverseCount<N>();
     addXyz(p, xyz, weight);
   }
 
@@ -126,7 +140,7 @@ class Film {
     Prepared<N> s;
     std::array<float, N> v;
     quotients(L, w, v);
-    s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) / static_cast<float>(N);
+    s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) * inverseCount<N>();
     if (opt_.spectralBins > 0)  // what only the bins read
       for (int i = 0; i < N; ++i) {
         s.lambda[i] = w.lambda[i];
@@ -213,6 +227,13 @@ class Film {
     }
 #endif
     for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
+  }
+  // What the 1/N average multiplies by: for N a power of two 1/N is exact and the product is
+  // the quotient x/N to the bit, without three divisions.
+  template <int N>
+  static float inverseCount() {
+    static_assert((N & (N - 1)) == 0, "N must be a power of two for 1/N to be exact");
+    return 1.0f / static_cast<float>(N);
   }
   void addToBin(size_t p, float lambda, float value);
   // x: a sample's (1/N)·Σ L·cmf/pdf, before its weight.

@@ -25,7 +25,6 @@ struct ShadingContext {
   Imath::V3f A{0, 0, 1};  // unit, towards the viewer
   Imath::V3f R{0, 0, 1};  // reflection of A about N
   Imath::V3f L{0, 0, 1};  // unit, towards the current light
-  Imath::V3f H{0, 0, 1};  // half vector of L and A
 
   // N and A must be unit vectors; L is set with withLight().
   static ShadingContext make(const Imath::V3f& N, const Imath::V3f& A) {
@@ -38,14 +37,16 @@ struct ShadingContext {
   ShadingContext withLight(const Imath::V3f& toLight) const {
     ShadingContext c = *this;
     c.L = toLight;
-    c.H = halfVector(toLight, A);
     return c;
   }
+  // The half vector of L and A, computed when a model asks for it (Phong's models do not: a
+  // square root and a division saved per light sample).
+  Imath::V3f H() const { return halfVector(L, A); }
 
   float NdotL() const { return N.dot(L); }  // cos θ of Lambert's law (may be negative)
   float NdotA() const { return N.dot(A); }
   float LdotR() const { return L.dot(R); }  // cos γ of Phong 1975
-  float NdotH() const { return N.dot(H); }  // cos γ' of Blinn 1977
+  float NdotH() const { return N.dot(H()); }  // cos γ' of Blinn 1977
 };
 
 }  // namespace spectral

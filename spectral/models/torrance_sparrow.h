@@ -28,7 +28,8 @@ SampledSpectrum<N> facetFresnel(float cosTheta, float n1, const SampledSpectrum<
 
 // D·G/(N·A): the geometric part, independent of λ (0 when N·A ≤ 0 or A·H ≤ 0).
 inline float torranceSparrowGeometry(const ShadingContext& ctx, MicrofacetDistribution d, float m) {
-  const float NdotA = ctx.NdotA(), NdotH = ctx.NdotH(), AdotH = ctx.A.dot(ctx.H);
+  const Imath::V3f H = ctx.H();
+  const float NdotA = ctx.NdotA(), NdotH = ctx.N.dot(H), AdotH = ctx.A.dot(H);
   if (!(NdotA > 0.0f) || !(AdotH > 0.0f)) return 0.0f;
   const float D = microfacetD(d, NdotH, m);
   const float G = microfacetG(NdotH, NdotA, ctx.NdotL(), AdotH);

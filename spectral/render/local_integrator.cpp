@@ -74,13 +74,11 @@ SampledSpectrum<N> LocalIntegrator<N>::shadeWith(const Ray& ray, const Hit& hit,
   const Material& mat = scene_.materials[shape.material];
   ++counters.shadingPoints;
   counters.shadedWavelengths += N;
-  SurfaceCoefficients<N> c;
-  if (mat.kaTexture || mat.kdTexture) {
+  const SurfaceCoefficients<N> c = [&] {  // built in place: no copy of its seven spectra
+    if (!mat.kaTexture && !mat.kdTexture) return SurfaceCoefficients<N>::at(mat, w);
     const Imath::V2f uv = surfaceUV(shape, hit);
-    c = SurfaceCoefficients<N>::at(mat, w, uv.x, uv.y);
-  } else {
-    c = SurfaceCoefficients<N>::at(mat, w);
-  }
+    return SurfaceCoefficients<N>::at(mat, w, uv.x, uv.y);
+  }();
 
   // Surfaces are two-sided: both normals turn to the side the ray came from.
   const Imath::V3f A = (-ray.dir).normalized();

@@ -228,6 +228,8 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   std::array<Hit, 8> hits;
   bool found[8] = {};
   int count = 0;
+  std::array<PacketSample<N>, 8> full;  // the samples of a packet the full integrator shades
+  std::array<SampledSpectrum<N>, 8> radiance;  // and their radiance
 
   auto add = [&](const Pending& p, const Film::Prepared<N>& prep) {
     if (single)
@@ -239,7 +241,6 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   // separable reduction one by one, then the others as one packet (LiFromPacket).
   auto flush = [&] {
     if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
-    std::array<PacketSample<N>, 8> full;  // the samples the full integrator shades
     int which[8], m = 0;
     for (int k = 0; k < count; ++k) {
       Pending& p = batch[static_cast<size_t>(k)];
@@ -270,11 +271,10 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
       add(p, prep);
     }
     if (m > 0) {
-      std::array<SampledSpectrum<N>, 8> L;
-      if (packets) integrator.LiFromPacket(full.data(), m, L.data(), counters);
+      if (packets) integrator.LiFromPacket(full.data(), m, radiance.data(), counters);
       else
-        for (int i = 0; i < m; ++i) L[static_cast<size_t>(i)] = integrator.Li(*full[i].ray, *full[i].w, *full[i].sampler, counters);
-      for (int i = 0; i < m; ++i) add(batch[static_cast<size_t>(which[i])], film.prepare(L[static_cast<size_t>(i)], *full[i].w));
+        for (int i = 0; i < m; ++i) radiance[static_cast<size_t>(i)] = integrator.Li(*full[i].ray, *full[i].w, *full[i].sampler, counters);
+      for (int i = 0; i < m; ++i) add(batch[static_cast<size_t>(which[i])], film.prepare(radiance[static_cast<size_t>(i)], *full[i].w));
     }
     count = 0;
   };

@@ -96,3 +96,35 @@ TEST(Wavelengths, TabulatedVisibleDensityIsTheSamplesDensity) {
   const float l = visible_pdf::sample(0.3f, &d);
   EXPECT_FLOAT_EQ(d, visible_pdf::pdf(l));
 }
+
+// sampleVisible reads its N lanes from the rotated rows. Each must be the segment k₀ + i·K/N
+// (mod K) at the draw's own place f in its segment, bit for bit, including draws whose lanes
+// wrap past u = 1 and the segments at both ends of the range; and that is the draw u + i/N made
+// one by one (visible_pdf::sample) but for the float rounding of u + i/N (0.01 nm).
+template <int N>
+void expectVisibleLanesAreSingleDraws() {
+  std::vector<float> us = {0.0f, 0x1.fffffep-1f, 0.5f, 0.37f};
+  if (N > 1) us.insert(us.end(), {1.0f / N, 1.0f - 1.0f / N});
+  for (int j = 0; j < 4099; ++j) us.push_back((static_cast<float>(j) + 0.25f) / 4099.0f);
+  const visible_pdf::Table& t = visible_pdf::table();
+  for (float u : us) {
+    const auto w = SampledWavelengths<N>::sampleVisible(u);
+    int k0;
+    float f;
+    visible_pdf::locate(u, k0, f);
+    for (int i = 0; i < N; ++i) {
+      float d = 0.0f;
+      const int k = (k0 + i * (visible_pdf::kKnots / N)) % visible_pdf::kKnots;
+      const float l = visible_pdf::at(t.segment[static_cast<size_t>(k)], f, d);
+      ASSERT_EQ(w.lambda[i], l) << "N " << N << " u " << u << " lane " << i;
+      ASSERT_EQ(w.pdf[i], d) << "N " << N << " u " << u << " lane " << i;
+      ASSERT_NEAR(w.lambda[i], visible_pdf::sample(SampledWavelengths<N>::rotated(u, i)), 0.01) << "N " << N << " u " << u;
+    }
+  }
+}
+TEST(Wavelengths, VisibleLanesAreTheRotatedDraws) {
+  expectVisibleLanesAreSingleDraws<1>();
+  expectVisibleLanesAreSingleDraws<4>();
+  expectVisibleLanesAreSingleDraws<8>();
+  expectVisibleLanesAreSingleDraws<16>();
+}

@@ -136,7 +136,7 @@ TEST(TorranceSparrow, SpectralFresnelFromTheMaterialsIor) {
   EXPECT_LT(L[0], L[2]);
   EXPECT_LT(L[2], L[3]);
   for (int i = 0; i < 4; ++i) {
-    const double F = refFresnelConductor(ctx.A.dot(ctx.H), gold.ior.n(w.lambda[i]), gold.ior.k(w.lambda[i]));
+    const double F = refFresnelConductor(ctx.A.dot(ctx.H()), gold.ior.n(w.lambda[i]), gold.ior.k(w.lambda[i]));
     const double expected = F * 1.0 /*D*/ * 1.0 /*G*/ / ctx.NdotA();
     EXPECT_NEAR(L[i], expected, 1e-4 * expected);
   }

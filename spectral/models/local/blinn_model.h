@@ -39,7 +39,7 @@ struct BlinnModel {
   SampledSpectrum<N> lightTerm(const Coeffs& c, const ShadingContext& ctx, const LightSpectra<N>& l, float cosTheta) const {
     SampledSpectrum<N> L = lambert(c.kd, cosTheta, l.I);
     if (torranceSparrowGeometry(ctx, distribution, roughness) > 0.0f) {
-      const SampledSpectrum<N> F = facetFresnel(ctx.A.dot(ctx.H), kAmbientMediumIndex, c.n, c.k, c.conductor);
+      const SampledSpectrum<N> F = facetFresnel(ctx.A.dot(ctx.H()), kAmbientMediumIndex, c.n, c.k, c.conductor);
       L += torranceSparrowSpecular(c.ks, ctx, distribution, roughness, F, l.I);
     }
     return L;
