@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include "../core/vector_length.h"
+
 namespace spectral {
 
 // Reflection of a unit vector v (pointing away from the surface) about the unit normal n:
@@ -16,7 +18,7 @@ inline Imath::V3f reflect(const Imath::V3f& v, const Imath::V3f& n) { return 2.0
 // that every cosine taken with it is 0.
 inline Imath::V3f halfVector(const Imath::V3f& L, const Imath::V3f& A) {
   const Imath::V3f h = L + A;
-  const float len = h.length();
+  const float len = vectorLength(h);
   return len > 0.0f ? h / len : Imath::V3f(0.0f);
 }
 

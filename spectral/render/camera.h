@@ -2,6 +2,7 @@
 // Axes as in POV-Ray (left-handed): seen through the camera, screen right is up × forward, so
 // with up = +y and forward = +z, +x is to the right. Pixel (0, 0) is the top-left pixel.
 #pragma once
+#include "../core/vector_length.h"
 #include "../scene/scene.h"
 #include "ray.h"
 
@@ -24,7 +25,7 @@ class PinholeCamera {
     const float sy = (1.0f - 2.0f * py / static_cast<float>(height_)) * tanHalfY_;
     Ray r;
     r.origin = position_;
-    r.dir = (forward_ + sx * right_ + sy * up_).normalized();
+    r.dir = unitVector(forward_ + sx * right_ + sy * up_);
     return r;
   }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../core/vector_length.h"
 #include "../models/local_model.h"
 #include "../models/shading_context.h"
 #include "../models/surface_coefficients.h"
@@ -33,7 +34,8 @@ SampledSpectrum<N> LocalIntegrator<N>::LiFrom(const Ray& ray, const Hit* hit, co
 template <int N>
 SampledSpectrum<N> LocalIntegrator<N>::fogged(const Ray& ray, const Hit* hit, const SampledSpectrum<N>& L,
                                               const SampledWavelengths<N>& w, RayCounters& counters) const {
-  return this->fog(L, hit ? hit->t * ray.dir.length() : std::numeric_limits<float>::infinity(), w, counters);
+  if (!this->hasFog()) return L;  // the distance (a square root) only for fog
+  return this->fog(L, hit ? hit->t * vectorLength(ray.dir) : std::numeric_limits<float>::infinity(), w, counters);
 }
 
 template <int N>
@@ -81,7 +83,7 @@ SampledSpectrum<N> LocalIntegrator<N>::shadeWith(const Ray& ray, const Hit& hit,
   }();
 
   // Surfaces are two-sided: both normals turn to the side the ray came from.
-  const Imath::V3f A = (-ray.dir).normalized();
+  const Imath::V3f A = unitVector(-ray.dir);
   Imath::V3f Ng = hit.Ng, Ns = hit.Ns;
   if (Ng.dot(A) < 0.0f) {
     Ng = -Ng;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../core/vector_length.h"
 #include "../models/ambient.h"
 #include "../models/beer.h"
 #include "../models/refraction.h"
@@ -65,7 +66,7 @@ typename RecursiveTracer<N>::Arrival RecursiveTracer<N>::traceFrom(const Ray& ra
     return a;  // the background is black
   }
   const Hit& hit = *first;
-  a.distance = hit.t * ray.dir.length();
+  a.distance = hit.t * vectorLength(ray.dir);
   SampledSpectrum<N> att(1.0f);
   if (a.medium >= 0 && scene_.materials[a.medium].optics.hasAbsorption())
     att = beerTransmittance(absorptionOf(a.medium, b.wl), a.distance);
@@ -101,7 +102,7 @@ typename RecursiveTracer<N>::Interface RecursiveTracer<N>::interfaceAt(const Ray
   s.material = scene_.shapes[hit.shape].material;
   s.mat = &scene_.materials[s.material];
   s.P = hit.P;
-  s.A = (-ray.dir).normalized();
+  s.A = unitVector(-ray.dir);
   s.entering = hit.Ng.dot(ray.dir) < 0.0f;
   s.Ng = s.entering ? hit.Ng : -hit.Ng;
   s.Ns = s.entering ? hit.Ns : -hit.Ns;

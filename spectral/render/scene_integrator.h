@@ -23,6 +23,7 @@ class SceneIntegrator : public Integrator<N> {
     return applyFog(L, scene_.fog->color.sample(w), fogWeight(*scene_.fog, l));
   }
 
+  bool hasFog() const { return fogActive_; }  // fog() changes L
   const LightSet& lights() const { return lights_; }
   const SkipOptions& skip() const { return skip_; }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../../core/vector_length.h"
 #include "attenuation.h"
 #include "light_parsing.h"
 #include "light_sample.h"
@@ -15,7 +16,7 @@ namespace spectral {
 // The direction and distance from P to a point light at `position`; false at the light itself.
 inline bool towardsPoint(const Imath::V3f& position, const Imath::V3f& P, LightSample& s) {
   const Imath::V3f d = position - P;
-  const float r = d.length();
+  const float r = vectorLength(d);
   if (!(r > 0.0f) || !std::isfinite(r)) return false;
   s.L = d / r;
   s.distance = r;
