@@ -132,8 +132,10 @@ class Film {
   // addPrepared(x, y, prepare(L, w), weight) adds what addSample(x, y, L, w, weight) adds.
   template <int N>
   struct Prepared {
-    Imath::V3f xyz{0.0f};                    // (1/N) Σ_i L(λ_i)·cmf(λ_i)/pdf(λ_i)
-    std::array<float, N> lambda{}, value{};  // λ_i and (1/N)·L(λ_i)/pdf(λ_i), for the bins
+    Imath::V3f xyz{0.0f};  // (1/N) Σ_i L(λ_i)·cmf(λ_i)/pdf(λ_i)
+    // λ_i and (1/N)·L(λ_i)/pdf(λ_i), for the bins: set by prepare() and read by addPrepared()
+    // only when the film has bins (left unset otherwise: 2N stores a sample saved).
+    std::array<float, N> lambda, value;
   };
   template <int N>
   Prepared<N> prepare(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) const {

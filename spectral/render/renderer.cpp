@@ -14,6 +14,7 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <new>
 #include <cstdio>
 #include <mutex>
 #include <numeric>
@@ -30,6 +31,7 @@
 #include "../models/fog.h"
 #include "integrator_factory.h"
 #include "../core/elapsed.h"
+#include "../core/vector_length.h"
 #include "sampler.h"
 #include "spectral/scene/scene_loader.h"
 
@@ -259,7 +261,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
       const float L1 = packets ? one->L1From(ray, firstHit, p.w, p.sampler, counters) : one->L1(ray, p.w, p.sampler, counters);
       // The fog the per-surface reduction took out of its scene (SurfaceReduction::fog).
       const Fog* fog = one == surface && choice.surfaceFog ? &*choice.surfaceFog : nullptr;
-      const float kf = fog ? fogWeight(*fog, firstHit ? firstHit->t * ray.dir.length() : std::numeric_limits<float>::infinity())
+      const float kf = fog ? fogWeight(*fog, firstHit ? firstHit->t * vectorLength(ray.dir) : std::numeric_limits<float>::infinity())
                            : 1.0f;
       Film::Prepared<N> prep;
       if (bins) {  // the bins take the samples
@@ -305,11 +307,12 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
         // Stratified over the pixel's samples; u < 1 always (xi < 1).
         const float u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
-        p.w = opt_.sampling == WavelengthSampling::Even
-                  ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
-                  : SampledWavelengths<N>::make(opt_.sampling, u);
-        rays[static_cast<size_t>(count)] =
-            camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]);
+        // Built in place (the sample's slot is reused: trivially destructible values).
+        if (opt_.sampling == WavelengthSampling::Even)
+          new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N)));
+        else
+          new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, u));
+        new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
         ++counters.camera;
         sampler.setDimension(kSamplerDimIntegrator);
         if (++count == 8) flush();
