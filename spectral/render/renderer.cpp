@@ -207,6 +207,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   RayCounters counters;
   const float invSpp = 1.0f / static_cast<float>(opt_.spp);
   const PixelStrata strata(opt_.spp);
+  const Sampler::SeedKey seedKey(opt_.seed);
   const bool single = filter_->singlePixel();
   const auto spp = static_cast<std::uint64_t>(opt_.spp);
   // A spectrally separable scene (the wavelength skip): every sample is L₁·S(λ), and the film
@@ -293,7 +294,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         Pending& p = batch[static_cast<size_t>(count)];
         p.x = x;
         p.y = y;
-        p.sampler = Sampler(opt_.seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
+        p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
         Sampler& sampler = p.sampler;
         p.offset = {0.5f, 0.5f};
         sampler.setDimension(kSamplerDimPixel);

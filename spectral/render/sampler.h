@@ -13,7 +13,14 @@ class Sampler {
   // Each coordinate is folded in through its own round of mixing, so keys of neighbouring
   // pixels and samples are unrelated.
   Sampler(std::uint64_t seed, std::uint32_t x, std::uint32_t y, std::uint32_t sample)
-      : key_(mix(mix(mix(seed) ^ (static_cast<std::uint64_t>(x) << 32 | y)) ^ sample)), x_(x), y_(y), sample_(sample) {}
+      : Sampler(SeedKey(seed), x, y, sample) {}
+  // The seed's own round of mixing, done once for all the samplers of a render.
+  struct SeedKey {
+    explicit SeedKey(std::uint64_t seed) : mixed(mix(seed)) {}
+    std::uint64_t mixed;
+  };
+  Sampler(SeedKey seed, std::uint32_t x, std::uint32_t y, std::uint32_t sample)
+      : key_(mix(mix(seed.mixed ^ (static_cast<std::uint64_t>(x) << 32 | y)) ^ sample)), x_(x), y_(y), sample_(sample) {}
 
   // The next dimension, uniform in [0, 1).
   float get1D() {
