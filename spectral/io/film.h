@@ -86,7 +86,7 @@ class CmfLookup {
 
  private:
   static constexpr int kZeroRecord = static_cast<int>(kLambdaRange) + 1;  // after the 471 knots
-  const float* xyz_;  // x̄, ȳ, z̄, 0 per nm from kLambdaMin, one table per observer shared by all
+  const float* xyz_;  // per nm from kLambdaMin: x̄, ȳ, z̄, 0 and their steps to the next nm (film.cpp); one table per observer shared by all
 };
 
 // Not synchronised: threads may add samples concurrently only to distinct pixels (e.g. one tile
