@@ -84,8 +84,7 @@ class Spectrum {
       if (grid_) {
         SampledSpectrum<N> r;
         for (int i = 0; i < N; i += 4)
-          if (!gridAt4(&w.lambda[static_cast<size_t>(i)], &r[i]))
-            for (int j = i; j < i + 4; ++j) r[j] = scale_ * evalUnscaled(w.lambda[static_cast<size_t>(j)]);
+          if (!gridAt4(&w.lambda[static_cast<size_t>(i)], &r[i])) evalGrid(&w.lambda[static_cast<size_t>(i)], &r[i], 4);
         return r;
       }
     }

@@ -99,14 +99,15 @@ const RotatedSegments<N>& rotatedSegments() {
   static const RotatedSegments<N> t = [] {
     RotatedSegments<N> r;
     const Table& s = table();
-    for (int k = 0; k < RotatedSegments<N>::kRows; ++k)
+    for (int k = 0; k < RotatedSegments<N>::kRows; ++k) {
+      auto& row = r.row[static_cast<size_t>(k)];
       for (int j = 0; j < 2 * N; ++j) {
         const Table::Segment& g = s.segment[static_cast<size_t>(k + (j % N) * RotatedSegments<N>::kRows)];
-        auto& row = r.row[static_cast<size_t>(k)];
         row.lambda[static_cast<size_t>(j)] = g.lambda;
         row.width[static_cast<size_t>(j)] = g.width;
         row.pdf[static_cast<size_t>(j)] = g.pdf;
       }
+    }
     return r;
   }();
   return t;
