@@ -26,9 +26,8 @@ SampledSpectrum<N> facetFresnel(float cosTheta, float n1, const SampledSpectrum<
   return F;
 }
 
-// D·G/(N·A): the geometric part, independent of λ (0 when N·A ≤ 0 or A·H ≤ 0).
-inline float torranceSparrowGeometry(const ShadingContext& ctx, MicrofacetDistribution d, float m) {
-  const Imath::V3f H = ctx.H();
+// D·G/(N·A): the geometric part, independent of λ (0 when N·A ≤ 0 or A·H ≤ 0), with H = ctx.H().
+inline float torranceSparrowGeometry(const ShadingContext& ctx, const Imath::V3f& H, MicrofacetDistribution d, float m) {
   const float NdotA = ctx.NdotA(), NdotH = ctx.N.dot(H), AdotH = ctx.A.dot(H);
   if (!(NdotA > 0.0f) || !(AdotH > 0.0f)) return 0.0f;
   const float D = microfacetD(d, NdotH, m);
@@ -37,11 +36,10 @@ inline float torranceSparrowGeometry(const ShadingContext& ctx, MicrofacetDistri
   return std::isfinite(v) ? v : 0.0f;
 }
 
+// L_rspek from the geometric part g = torranceSparrowGeometry() and F at the facet's angle.
 template <int N>
-SampledSpectrum<N> torranceSparrowSpecular(const SampledSpectrum<N>& ks, const ShadingContext& ctx,
-                                           MicrofacetDistribution d, float m, const SampledSpectrum<N>& F,
+SampledSpectrum<N> torranceSparrowSpecular(const SampledSpectrum<N>& ks, float g, const SampledSpectrum<N>& F,
                                            const SampledSpectrum<N>& I) {
-  const float g = torranceSparrowGeometry(ctx, d, m);
   if (!(g > 0.0f)) return SampledSpectrum<N>(0.0f);
   return ks * F * I * g;
 }

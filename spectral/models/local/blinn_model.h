@@ -38,9 +38,11 @@ struct BlinnModel {
   template <int N, class Coeffs>
   SampledSpectrum<N> lightTerm(const Coeffs& c, const ShadingContext& ctx, const LightSpectra<N>& l, float cosTheta) const {
     SampledSpectrum<N> L = lambert(c.kd, cosTheta, l.I);
-    if (torranceSparrowGeometry(ctx, distribution, roughness) > 0.0f) {
-      const SampledSpectrum<N> F = facetFresnel(ctx.A.dot(ctx.H()), kAmbientMediumIndex, c.n, c.k, c.conductor);
-      L += torranceSparrowSpecular(c.ks, ctx, distribution, roughness, F, l.I);
+    const Imath::V3f H = ctx.H();  // once for D, G and F
+    const float g = torranceSparrowGeometry(ctx, H, distribution, roughness);
+    if (g > 0.0f) {
+      const SampledSpectrum<N> F = facetFresnel(ctx.A.dot(H), kAmbientMediumIndex, c.n, c.k, c.conductor);
+      L += torranceSparrowSpecular(c.ks, g, F, l.I);
     }
     return L;
   }
