@@ -146,14 +146,16 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
   const bool unshadowed = term.hasUnshadowed();
   for (int j : lights.direct) {
     const Light& light = scene.lights[j];
+    // One visit per light: its type's sampling is then inlined in the loop below.
+    light.visit([&]<class Type>(const Type& type) {
     const int n = lights.sampleCount[j];
-    const bool extended = lightIsExtended(light);
+    constexpr bool extended = Type::kExtended;
     const std::uint32_t dim0 = sampler.dimension();
-    if (extended) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
+    if constexpr (extended) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
     // A whole light below the tangent plane: nothing but OpenGL's unshadowed ambient could come.
-    if (skip.cullLights && !unshadowed && !lightCanReach(light, p.P, p.Ng)) {
+    if (skip.cullLights && !unshadowed && !type.canReach(p.P, p.Ng)) {
       counters.shadowSkipped += static_cast<std::uint64_t>(n);
-      continue;
+      return;
     }
     const float cutoff = lights.cutoff / static_cast<float>(n);
     bool haveSpectra = false;
@@ -162,12 +164,12 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
     jitter.setDimension(dim0);
     for (int k = 0; k < n; ++k) {
       float u0 = 0.5f, u1 = 0.5f;
-      if (extended) {
+      if constexpr (extended) {
         u0 = jitter.get1D();
         u1 = jitter.get1D();
       }
       LightSample s;
-      if (!sampleLight(light, p.P, k, u0, u1, s)) {
+      if (!type.sample(p.P, k, u0, u1, s)) {
         ++counters.shadowSkipped;
         continue;
       }
@@ -205,6 +207,7 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
         if (visible(shadow, counters) && contributes) L += brings();
       }
     }
+    });
   }
   return L;
 }

@@ -452,7 +452,8 @@ void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found)
   count = std::clamp(count, 0, 8);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT: with it, bench_render's primary rays took 4 ns
+  // more each (99 against 95 ns), and the hits are the same.
   alignas(32) int valid[8];
   alignas(32) RTCRayHit8 p;
   fillRay8(rays, count, p.ray, valid);
