@@ -8,6 +8,8 @@
 //                                      rtcOccluded1 of the shadow ray)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "bench_util.h"
@@ -125,8 +127,13 @@ void timeRenderer(benchmark::State& state, const Scene& scene, const RenderOptio
   Film film = r.makeFilm();
   const long rays = static_cast<long>(film.width()) * film.height();
   double seconds = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(bench::renderImage(r, film, seconds));
+  RayCounters c;
+  for (auto _ : state) benchmark::DoNotOptimize(c = bench::renderImage(r, film, seconds));
   state.SetItemsProcessed(state.iterations() * rays);
+  // What a frame does: shaded points and shadow rays per camera ray, wavelengths per shaded point.
+  state.counters["shaded"] = static_cast<double>(c.shadingPoints) / static_cast<double>(rays);
+  state.counters["shadow"] = static_cast<double>(c.shadow) / static_cast<double>(rays);
+  state.counters["lambda_per_shade"] = static_cast<double>(c.shadedWavelengths) / static_cast<double>(std::max<std::uint64_t>(c.shadingPoints, 1));
   const double perRay = seconds / (static_cast<double>(state.iterations()) * rays);
   state.counters["vs_embree"] = rawSecondsPerRay() / perRay;  // renderer rays/s ÷ raw Embree rays/s
   state.counters["vs_floor"] = floorSecondsPerRay() / perRay;  // ÷ the two raw queries' rays/s

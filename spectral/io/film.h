@@ -116,8 +116,8 @@ class Film {
     // L/pdf per wavelength; terminated wavelengths (pdf 0) give 0 whatever L holds. (g++ 12 does
     // not vectorise this division once inlined: quotients() does it with SSE.)
     std::array<float, N> v;
-    quotients(L, w, v);
-    Imath::V3f xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N);
+    // A black sample (a miss, a shadow) adds exactly 0: no colour-matching look-ups.
+    Imath::V3f xyz = quotients(L, w, v) ? cmf_.weightedSum(w.lambda.data(), v.data(), N) : Imath::V3f(0.0f);
     if (opt_.spectralBins > 0) {
       const float s = weight / N;
       for (int i = 0; i < N; ++i)
@@ -141,8 +141,8 @@ class Film {
   Prepared<N> prepare(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w) const {
     Prepared<N> s;
     std::array<float, N> v;
-    quotients(L, w, v);
-    s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) * inverseCount<N>();
+    if (quotients(L, w, v))  // else exactly 0 (a miss, a shadow): s.xyz stays 0
+      s.xyz = cmf_.weightedSum(w.lambda.data(), v.data(), N) * inverseCount<N>();
     if (opt_.spectralBins > 0)  // what only the bins read
       for (int i = 0; i < N; ++i) {
         s.lambda[i] = w.lambda[i];
@@ -209,13 +209,14 @@ class Film {
     return live ? q : 0.0f;
   }
   // v[i] = quotient(L[i], w.pdf[i]), four at a time where SSE is there (the same IEEE
-  // divisions and selects: the same bits).
+  // divisions and selects: the same bits); whether any v[i] is non-zero (or NaN).
   template <int N>
-  static void quotients(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w, std::array<float, static_cast<size_t>(N)>& v) {
+  static bool quotients(const SampledSpectrum<N>& L, const SampledWavelengths<N>& w, std::array<float, static_cast<size_t>(N)>& v) {
 #if defined(__SSE2__)
     if constexpr (N % 4 == 0) {
       const __m128 hiMax = _mm_set1_ps(std::numeric_limits<float>::max()), loMax = _mm_set1_ps(-std::numeric_limits<float>::max());
       const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+      __m128 nonZero = zero;
       auto select = [](__m128 m, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); };
       for (int i = 0; i < N; i += 4) {
         const __m128 l = _mm_loadu_ps(&L.values()[static_cast<size_t>(i)]), pdf = _mm_loadu_ps(&w.pdf[static_cast<size_t>(i)]);
@@ -223,12 +224,16 @@ class Film {
         __m128 q = _mm_div_ps(l, select(live, pdf, one));
         q = select(_mm_cmpgt_ps(q, hiMax), hiMax, q);  // NaN compares false: stays NaN
         q = select(_mm_cmplt_ps(q, loMax), loMax, q);
-        _mm_storeu_ps(&v[static_cast<size_t>(i)], _mm_and_ps(live, q));
+        q = _mm_and_ps(live, q);
+        _mm_storeu_ps(&v[static_cast<size_t>(i)], q);
+        nonZero = _mm_or_ps(nonZero, _mm_cmpneq_ps(q, zero));  // true for NaN too
       }
-      return;
+      return _mm_movemask_ps(nonZero) != 0;
     }
 #endif
-    for (int i = 0; i < N; ++i) v[i] = quotient(L[i], w.pdf[i]);
+    bool any = false;
+    for (int i = 0; i < N; ++i) any |= (v[i] = quotient(L[i], w.pdf[i])) != 0.0f;  // NaN: != 0
+    return any;
   }
   // What the 1/N average multiplies by: for N a power of two 1/N is exact and the product is
   // the quotient x/N to the bit, without three divisions.

@@ -295,3 +295,45 @@ TEST(Film, QuotientsSaturateKeepNanAndDropTerminated) {
   checkQuotients<8>();
   checkQuotients<16>();
 }
+
+// A black sample (every L/pdf zero: a miss, a shadow, or only terminated wavelengths) skips the
+// colour-matching look-ups: it must still add exactly 0 and its weight, while one non-zero (or
+// NaN) wavelength in any lane, of either SSE half, is summed as before.
+template <int N>
+void checkBlackSamples() {
+  FilmOptions o;
+  o.width = o.height = 1;
+  const CmfLookup cmf(o.observer);
+  SampledWavelengths<N> w;
+  for (int i = 0; i < N; ++i) {
+    w.lambda[static_cast<size_t>(i)] = 380.0f + 25.0f * static_cast<float>(i);
+    w.pdf[static_cast<size_t>(i)] = 1.0f / 470.0f;
+  }
+  {
+    Film film(o);
+    SampledSpectrum<N> L(0.0f);
+    L[0] = 5.0f;  // only terminated wavelengths carry radiance
+    SampledWavelengths<N> dead = w;
+    dead.pdf[0] = 0.0f;
+    film.addSample(0, 0, L, dead, 2.0f);
+    film.addPrepared(0, 0, film.prepare(SampledSpectrum<N>(0.0f), w), 3.0f);
+    EXPECT_EQ(film.weightSum(0, 0), 5.0);
+    EXPECT_EQ(film.pixelXyz(0, 0), Imath::V3d(0.0)) << N;
+  }
+  for (int lane = 0; lane < N; ++lane) {
+    SampledSpectrum<N> L(0.0f);
+    L[lane] = 2.0f;
+    const Imath::V3f expect = cmf(w.lambda[static_cast<size_t>(lane)]) * (2.0f / w.pdf[static_cast<size_t>(lane)]) / static_cast<float>(N);
+    const auto prep = Film(o).prepare(L, w);
+    EXPECT_FLOAT_EQ(prep.xyz.y, expect.y) << N << " lane " << lane;
+    EXPECT_GT(prep.xyz.y, 0.0f) << N << " lane " << lane;
+    L[lane] = NAN;
+    EXPECT_TRUE(std::isnan(Film(o).prepare(L, w).xyz.y)) << N << " lane " << lane;
+  }
+}
+TEST(Film, BlackSamplesAddZeroAndLoneWavelengthsCount) {
+  checkBlackSamples<1>();
+  checkBlackSamples<4>();
+  checkBlackSamples<8>();
+  checkBlackSamples<16>();
+}
