@@ -150,6 +150,23 @@ struct SampledWavelengths {
   // in the sampling domain, so the N values are evenly rotated through the range.
   static SampledWavelengths sampleUniform(float u) {
     SampledWavelengths w;
+#if defined(__SSE2__)
+    // Four lanes at a time with rotated()'s operations (the same bits), stored as vectors: the
+    // film reads them as vectors, and scalar stores stalled its loads (store forwarding).
+    if constexpr (N % 4 == 0) {
+      const __m128 uv = _mm_set1_ps(u), one = _mm_set1_ps(1.0f);
+      for (int i = 0; i < N; i += 4) {
+        const __m128 step = _mm_div_ps(_mm_setr_ps(static_cast<float>(i), static_cast<float>(i + 1), static_cast<float>(i + 2),
+                                                   static_cast<float>(i + 3)),
+                                       _mm_set1_ps(static_cast<float>(N)));
+        const __m128 ui = _mm_add_ps(uv, step);
+        const __m128 r = _mm_sub_ps(ui, _mm_and_ps(_mm_cmpge_ps(ui, one), one));
+        _mm_storeu_ps(&w.lambda[static_cast<size_t>(i)], _mm_add_ps(_mm_set1_ps(kLambdaMin), _mm_mul_ps(r, _mm_set1_ps(kLambdaRange))));
+        _mm_storeu_ps(&w.pdf[static_cast<size_t>(i)], _mm_set1_ps(1.0f / kLambdaRange));
+      }
+      return w;
+    }
+#endif
     for (int i = 0; i < N; ++i) {
       w.lambda[i] = kLambdaMin + rotated(u, i) * kLambdaRange;
       w.pdf[i] = 1.0f / kLambdaRange;

@@ -87,6 +87,9 @@ class Integrator {
   // Whether LiFrom starts from the hit it is given (then the renderer finds camera rays' hits in
   // packets); false for integrators that trace the camera ray themselves.
   virtual bool startsFromHit() const { return false; }
+  // Whether LiFrom of a ray that hits nothing is exactly 0, whatever the wavelengths and the
+  // sampler (no background, no fog): the renderer then draws neither for such a camera ray.
+  virtual bool missIsBlack() const { return false; }
 };
 
 // An integrator from outside the ray tracer's own choice (integrator_factory.h), given in

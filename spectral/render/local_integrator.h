@@ -26,6 +26,7 @@ class LocalIntegrator : public SceneIntegrator<N> {
   void LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
                     RayCounters& counters) const override;
   bool startsFromHit() const override { return true; }
+  bool missIsBlack() const override { return !this->hasFog(); }  // LiFrom: fogged(0)
 
   // Shading of a known hit seen along ray, without fog (for tests and for integrators that
   // extend this one). The sampler jitters area-light samples.

@@ -109,6 +109,7 @@ class RecursiveTracer : public SceneIntegrator<N> {
   SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                             RayCounters& counters) const override;
   bool startsFromHit() const override { return true; }
+  bool missIsBlack() const override { return !this->hasFog(); }  // the background is black
 
   // Radiance arriving along ray for branch b (the tree below it traced recursively).
   Arrival trace(const Ray& ray, const Branch& b, Sampler& sampler, RayCounters& counters) const;

@@ -221,10 +221,32 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   // one at a time (Li).
   const bool packets = surface || (reduced ? reduced->startsFromHit() : integrator.startsFromHit());
   struct Pending {
-    int x = 0, y = 0;
+    int x = 0, y = 0, s = 0;                  // pixel and sample index
     std::array<float, 2> offset{0.5f, 0.5f};  // the sample's position in the pixel
     SampledWavelengths<N> w;
     Sampler sampler{0, 0, 0, 0};  // at the integrator's first dimension
+  };
+  // Where a camera ray that meets nothing is black (Integrator::missIsBlack) and the full
+  // integrator shades every sample, a sample's wavelengths (and, at pixel centres, its sampler)
+  // are drawn once its ray is known to hit: a miss adds exactly 0 whatever they would be.
+  const bool lazy = packets && !reduced && !surface && integrator.missIsBlack();
+  Film::Prepared<N> black;  // what a black sample adds: 0, to no spectral bin
+  if (bins) black.lambda.fill(kLambdaMin), black.value.fill(0.0f);
+  // The sample's sampler (at pixel centres: otherwise made with its pixel offset) and wavelengths.
+  auto draw = [&](Pending& p) {
+    if (opt_.pixelSampling == PixelSampling::Center)
+      p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(p.x), static_cast<std::uint32_t>(p.y), static_cast<std::uint32_t>(p.s));
+    Sampler& sampler = p.sampler;
+    sampler.setDimension(kSamplerDimWavelength);
+    const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
+    // Stratified over the pixel's samples; u < 1 always (xi < 1).
+    const float u = std::min((static_cast<float>(p.s) + xi) * invSpp, 0x1.fffffep-1f);
+    // Built in place (the sample's slot is reused: trivially destructible values).
+    if (opt_.sampling == WavelengthSampling::Even)
+      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(p.s, N))) / static_cast<float>(N)));
+    else
+      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, u));
+    sampler.setDimension(kSamplerDimIntegrator);
   };
   std::array<Pending, 8> batch;
   std::array<Ray, 8> rays;
@@ -244,9 +266,16 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   // separable reduction one by one, then the others as one packet (LiFromPacket).
   auto flush = [&] {
     if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
+    if (lazy)
+      for (int k = 0; k < count; ++k)
+        if (found[k]) draw(batch[static_cast<size_t>(k)]);
     int which[8], m = 0;
     for (int k = 0; k < count; ++k) {
       Pending& p = batch[static_cast<size_t>(k)];
+      if (lazy && !found[k]) {
+        add(p, black);
+        continue;
+      }
       const Ray& ray = rays[static_cast<size_t>(k)];
       const Hit* firstHit = packets && found[k] ? &hits[static_cast<size_t>(k)] : nullptr;
       // The per-surface reduction: the camera ray's first surface decides.
@@ -294,28 +323,20 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         Pending& p = batch[static_cast<size_t>(count)];
         p.x = x;
         p.y = y;
-        p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
-        Sampler& sampler = p.sampler;
+        p.s = s;
         p.offset = {0.5f, 0.5f};
-        sampler.setDimension(kSamplerDimPixel);
         if (opt_.pixelSampling != PixelSampling::Center) {
+          p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
+          Sampler& sampler = p.sampler;
+          sampler.setDimension(kSamplerDimPixel);
           const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
           const auto j = opt_.pixelSampling == PixelSampling::Jitter ? sampler.get2D() : std::array<float, 2>{0.5f, 0.5f};
           p.offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
           p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
-        sampler.setDimension(kSamplerDimWavelength);
-        const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
-        // Stratified over the pixel's samples; u < 1 always (xi < 1).
-        const float u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
-        // Built in place (the sample's slot is reused: trivially destructible values).
-        if (opt_.sampling == WavelengthSampling::Even)
-          new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N)));
-        else
-          new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, u));
+        if (!lazy) draw(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
         ++counters.camera;
-        sampler.setDimension(kSamplerDimIntegrator);
         if (++count == 8) flush();
       }
     }

@@ -128,3 +128,27 @@ TEST(Wavelengths, VisibleLanesAreTheRotatedDraws) {
   expectVisibleLanesAreSingleDraws<8>();
   expectVisibleLanesAreSingleDraws<16>();
 }
+
+// sampleUniform's lanes (four at a time with SSE) are kLambdaMin + rotated(u, i)·range to the
+// bit, with the constant pdf, including draws whose lanes wrap past u = 1.
+template <int N>
+void expectUniformLanesAreTheRotatedDraws() {
+  std::vector<float> us = {0.0f, 0x1.fffffep-1f, 0.5f, 1.0f / N, 1.0f - 1.0f / N};
+  for (int j = 0; j < 4099; ++j) us.push_back((static_cast<float>(j) + 0.25f) / 4099.0f);
+  for (float u : us) {
+    const auto w = SampledWavelengths<N>::sampleUniform(u);
+    for (int i = 0; i < N; ++i) {
+      const float l = kLambdaMin + SampledWavelengths<N>::rotated(u, i) * kLambdaRange;
+      ASSERT_EQ(w.lambda[i], l) << "N " << N << " u " << u << " lane " << i;
+      ASSERT_EQ(w.pdf[i], 1.0f / kLambdaRange);
+      ASSERT_GE(w.lambda[i], kLambdaMin);
+      ASSERT_LE(w.lambda[i], kLambdaMax);  // u → 1 rounds to 830 nm itself
+    }
+  }
+}
+TEST(Wavelengths, UniformLanesAreTheRotatedDraws) {
+  expectUniformLanesAreTheRotatedDraws<1>();
+  expectUniformLanesAreTheRotatedDraws<4>();
+  expectUniformLanesAreTheRotatedDraws<8>();
+  expectUniformLanesAreTheRotatedDraws<16>();
+}
