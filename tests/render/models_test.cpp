@@ -1,7 +1,9 @@
 // The local models layer against hand-evaluated formulas of spectral/models/README.md.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 
@@ -43,6 +45,24 @@ TEST(Models, PhongPowerOfCosGamma) {
   const auto L = phongSpecular(ks, 0.5f, 3.0f, I);
   for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(L[i], 0.3f * 0.125f * I[i]);
   EXPECT_TRUE(phongSpecular(ks, -0.5f, 3.0f, I).isZero());
+}
+
+// The lobe's exponent 1 skips powf (power_lobe.h): the same bits as the call, for cosines
+// across (0, 1] (every 97th float there, and the ends), and so the same lobe.
+TEST(Models, LobeExponentOneIsTheCosineToTheBit) {
+  volatile float one = 1.0f;  // a run-time exponent: the compiler folds pow(c, 1.0f) to c itself
+  std::uint32_t checked = 0;
+  for (std::uint32_t b = std::bit_cast<std::uint32_t>(0x1p-126f); b <= std::bit_cast<std::uint32_t>(1.0f); b += 97, ++checked) {
+    const float c = std::bit_cast<float>(b);
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(lobePower(c, 1.0f)), std::bit_cast<std::uint32_t>(std::pow(c, static_cast<float>(one)))) << c;
+  }
+  EXPECT_EQ(lobePower(1.0f, 1.0f), 1.0f);
+  EXPECT_GT(checked, 10000000u);
+  EXPECT_EQ(lobePower(0.5f, 2.0f), 0.25f);  // other exponents still call powf
+  const auto ks = SampledSpectrum<4>(0.3f);
+  const auto I = ss(1, 2, 3, 4);
+  const auto L = phongSpecular(ks, 0.7f, 1.0f, I);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(L[i], 0.3f * I[i] * std::pow(0.7f, 1.0f));
 }
 
 TEST(Models, ShadingContextVectors) {
