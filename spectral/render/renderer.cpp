@@ -223,30 +223,36 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   struct Pending {
     int x = 0, y = 0, s = 0;                  // pixel and sample index
     std::array<float, 2> offset{0.5f, 0.5f};  // the sample's position in the pixel
+    float u = 0.0f;                           // the wavelength draw
     SampledWavelengths<N> w;
     Sampler sampler{0, 0, 0, 0};  // at the integrator's first dimension
   };
   // Where a camera ray that meets nothing is black (Integrator::missIsBlack) and the full
-  // integrator shades every sample, a sample's wavelengths (and, at pixel centres, its sampler)
-  // are drawn once its ray is known to hit: a miss adds exactly 0 whatever they would be.
+  // integrator shades every sample, a sample's wavelengths are looked up once its ray is known
+  // to hit: a miss adds exactly 0 whatever they would be. Its sampler and draw u are made with
+  // the ray all the same: their chain of hashes then runs while Embree traces the packet
+  // (drawn just before shading, it delayed the shading by its latency; perf, bench_render).
   const bool lazy = packets && !reduced && !surface && integrator.missIsBlack();
   Film::Prepared<N> black;  // what a black sample adds: 0, to no spectral bin
   if (bins) black.lambda.fill(kLambdaMin), black.value.fill(0.0f);
-  // The sample's sampler (at pixel centres: otherwise made with its pixel offset) and wavelengths.
-  auto draw = [&](Pending& p) {
+  // The sample's sampler (at pixel centres; otherwise made with its pixel offset), at the
+  // integrator's first dimension, and its wavelength draw u.
+  auto drawSampler = [&](Pending& p) {
     if (opt_.pixelSampling == PixelSampling::Center)
       p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(p.x), static_cast<std::uint32_t>(p.y), static_cast<std::uint32_t>(p.s));
     Sampler& sampler = p.sampler;
     sampler.setDimension(kSamplerDimWavelength);
     const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
     // Stratified over the pixel's samples; u < 1 always (xi < 1).
-    const float u = std::min((static_cast<float>(p.s) + xi) * invSpp, 0x1.fffffep-1f);
+    p.u = std::min((static_cast<float>(p.s) + xi) * invSpp, 0x1.fffffep-1f);
+    sampler.setDimension(kSamplerDimIntegrator);
+  };
+  auto drawWavelengths = [&](Pending& p) {
     // Built in place (the sample's slot is reused: trivially destructible values).
     if (opt_.sampling == WavelengthSampling::Even)
-      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(p.s, N))) / static_cast<float>(N)));
+      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((p.u + static_cast<float>(evenHeroBlock(p.s, N))) / static_cast<float>(N)));
     else
-      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, u));
-    sampler.setDimension(kSamplerDimIntegrator);
+      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, p.u));
   };
   std::array<Pending, 8> batch;
   std::array<Ray, 8> rays;
@@ -268,7 +274,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
     if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
     if (lazy)
       for (int k = 0; k < count; ++k)
-        if (found[k]) draw(batch[static_cast<size_t>(k)]);
+        if (found[k]) drawWavelengths(batch[static_cast<size_t>(k)]);
     int which[8], m = 0;
     for (int k = 0; k < count; ++k) {
       Pending& p = batch[static_cast<size_t>(k)];
@@ -334,7 +340,8 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           p.offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
           p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
-        if (!lazy) draw(p);
+        drawSampler(p);
+        if (!lazy) drawWavelengths(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
         ++counters.camera;
         if (++count == 8) flush();
