@@ -148,65 +148,65 @@ SampledSpectrum<N> sumDirectLightingWith(const Scene& scene, const LightSet& lig
     const Light& light = scene.lights[j];
     // One visit per light: its type's sampling is then inlined in the loop below.
     light.visit([&]<class Type>(const Type& type) {
-    const int n = lights.sampleCount[j];
-    constexpr bool extended = Type::kExtended;
-    const std::uint32_t dim0 = sampler.dimension();
-    if constexpr (extended) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
-    // A whole light below the tangent plane: nothing but OpenGL's unshadowed ambient could come.
-    if (skip.cullLights && !unshadowed && !type.canReach(p.P, p.Ng)) {
-      counters.shadowSkipped += static_cast<std::uint64_t>(n);
-      return;
-    }
-    const float cutoff = lights.cutoff / static_cast<float>(n);
-    bool haveSpectra = false;
-    LightSpectra<N> spectra;
-    Sampler jitter = sampler;
-    jitter.setDimension(dim0);
-    for (int k = 0; k < n; ++k) {
-      float u0 = 0.5f, u1 = 0.5f;
-      if constexpr (extended) {
-        u0 = jitter.get1D();
-        u1 = jitter.get1D();
+      const int n = lights.sampleCount[j];
+      constexpr bool extended = Type::kExtended;
+      const std::uint32_t dim0 = sampler.dimension();
+      if constexpr (extended) sampler.setDimension(dim0 + 2u * static_cast<std::uint32_t>(n));  // fixed, whatever is skipped
+      // A whole light below the tangent plane: nothing but OpenGL's unshadowed ambient could come.
+      if (skip.cullLights && !unshadowed && !type.canReach(p.P, p.Ng)) {
+        counters.shadowSkipped += static_cast<std::uint64_t>(n);
+        return;
       }
-      LightSample s;
-      if (!type.sample(p.P, k, u0, u1, s)) {
-        ++counters.shadowSkipped;
-        continue;
+      const float cutoff = lights.cutoff / static_cast<float>(n);
+      bool haveSpectra = false;
+      LightSpectra<N> spectra;
+      Sampler jitter = sampler;
+      jitter.setDimension(dim0);
+      for (int k = 0; k < n; ++k) {
+        float u0 = 0.5f, u1 = 0.5f;
+        if constexpr (extended) {
+          u0 = jitter.get1D();
+          u1 = jitter.get1D();
+        }
+        LightSample s;
+        if (!type.sample(p.P, k, u0, u1, s)) {
+          ++counters.shadowSkipped;
+          continue;
+        }
+        if (unshadowed && s.factor > 0.0f) {
+          if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+          L += term.unshadowed(spectra) * s.factor;
+        }
+        const ShadingContext lc = p.ctx.withLight(s.L);
+        const bool contributes = s.factor > 0.0f && lc.NdotL() > 0.0f && p.Ng.dot(s.L) > 0.0f;
+        if (skip.cullLights && (!contributes || s.factor * lights.peak[j] < cutoff)) {
+          ++counters.shadowSkipped;
+          continue;
+        }
+        Ray shadow;
+        shadow.origin = p.P + offset * p.Ng;
+        shadow.dir = s.L;
+        shadow.tmin = 0.0f;
+        // An area light has no geometry; the segment stops just short of it, so that an emitting
+        // shape placed exactly on the light does not shadow it.
+        shadow.tmax = std::isinf(s.distance) ? std::numeric_limits<float>::infinity()
+                                             : (extended ? s.distance * (1.0f - 1e-4f) : s.distance) - 2.0f * offset;
+        if (!(shadow.tmax > 0.0f)) {  // the light sits on the surface
+          ++counters.shadowSkipped;
+          continue;
+        }
+        auto brings = [&] {  // what the sample brings when its shadow ray is clear
+          if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
+          return term.direct(lc, spectra) * s.factor;
+        };
+        if constexpr (defersVisibility<Visibility>) {
+          ++counters.shadow;
+          // One that cannot contribute is traced all the same (the skip is off), as EmbreeVisibility would.
+          visible.packet.add(shadow, contributes ? brings() : SampledSpectrum<N>(0.0f), visible.sum);
+        } else {
+          if (visible(shadow, counters) && contributes) L += brings();
+        }
       }
-      if (unshadowed && s.factor > 0.0f) {
-        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
-        L += term.unshadowed(spectra) * s.factor;
-      }
-      const ShadingContext lc = p.ctx.withLight(s.L);
-      const bool contributes = s.factor > 0.0f && lc.NdotL() > 0.0f && p.Ng.dot(s.L) > 0.0f;
-      if (skip.cullLights && (!contributes || s.factor * lights.peak[j] < cutoff)) {
-        ++counters.shadowSkipped;
-        continue;
-      }
-      Ray shadow;
-      shadow.origin = p.P + offset * p.Ng;
-      shadow.dir = s.L;
-      shadow.tmin = 0.0f;
-      // An area light has no geometry; the segment stops just short of it, so that an emitting
-      // shape placed exactly on the light does not shadow it.
-      shadow.tmax = std::isinf(s.distance) ? std::numeric_limits<float>::infinity()
-                                           : (extended ? s.distance * (1.0f - 1e-4f) : s.distance) - 2.0f * offset;
-      if (!(shadow.tmax > 0.0f)) {  // the light sits on the surface
-        ++counters.shadowSkipped;
-        continue;
-      }
-      auto brings = [&] {  // what the sample brings when its shadow ray is clear
-        if (!haveSpectra) spectra = lightSpectra(light, w, term.wantsOpenGLColors()), haveSpectra = true;
-        return term.direct(lc, spectra) * s.factor;
-      };
-      if constexpr (defersVisibility<Visibility>) {
-        ++counters.shadow;
-        // One that cannot contribute is traced all the same (the skip is off), as EmbreeVisibility would.
-        visible.packet.add(shadow, contributes ? brings() : SampledSpectrum<N>(0.0f), visible.sum);
-      } else {
-        if (visible(shadow, counters) && contributes) L += brings();
-      }
-    }
     });
   }
   return L;
