@@ -11,6 +11,7 @@
 #include "../models/local_model.h"
 #include "global_analysis.h"
 #include "global_integrators.h"  // sceneTransmits
+#include "path_emitters.h"
 
 namespace spectral {
 
@@ -202,10 +203,27 @@ SceneAnalysis analyseScene(const Scene& scene) {
 
   a.uses.push_back(fmt::format("local models: {}", models.empty() ? "none (no materials)" : counted(models)));
   a.uses.push_back(fmt::format("lights: {}", lights.empty() ? "none" : counted(lights)));
-  if (a.directLights > 0)
+  // The path tracer samples its lights by next-event estimation (path_integrator.h), not by the
+  // light loop of the other algorithms: its shadow rays and skips are its own.
+  const bool path = scene.render.algorithm == GlobalAlgorithm::Path;
+  int pointLike = 0, emitters = 0;
+  if (path) {
+    for (const Light& l : scene.lights) pointLike += !l.is<AmbientLight>() && !l.is<AreaLight>();
+    const PathEmitters sources(scene);
+    for (const PathEmitter& e : sources.all()) emitters += e.sampled();
+    std::vector<std::string> to;
+    if (pointLike > 0) to.push_back(fmt::format("one to each of {} light{} without an area", pointLike, pointLike == 1 ? "" : "s"));
+    if (emitters > 0)
+      to.push_back(fmt::format("one to a point on each of {} emitter{} with an area (where a bounce can also hit the emitter, "
+                               "the two are weighted by multiple importance sampling)",
+                               emitters, emitters == 1 ? "" : "s"));
+    if (!to.empty())
+      a.uses.push_back(fmt::format("shadow rays (next-event estimation): at every path vertex {}", fmt::join(to, " and ")));
+  } else if (a.directLights > 0) {
     a.uses.push_back(fmt::format("shadow rays: {} light{} with a direction{}", a.directLights, a.directLights == 1 ? "" : "s",
                                  area > 0 ? fmt::format(" ({} stratified area-light samples per point: soft shadows)", a.areaSamples)
                                           : ""));
+  }
   if (a.imageTextures + a.checkers > 0)
     a.uses.push_back(fmt::format("textures: {} image, {} checker", a.imageTextures, a.checkers));
   if (a.fog) {
@@ -218,7 +236,14 @@ SceneAnalysis analyseScene(const Scene& scene) {
   if (!a.fog) a.skips.push_back("fog: none in the scene, no fog blend");
   else if (!a.fogActive) a.skips.push_back("fog: k_min = k_max = 1 changes nothing, no fog blend");
   else a.skips.push_back("fog: blended at every camera ray (active)");
-  if (a.directLights == 0) {
+  if (path) {
+    if (pointLike + emitters > 0)
+      a.skips.push_back("shadow rays skipped for: lights and emitter points behind the surface (N·L ≤ 0), the back of a "
+                        "one-sided emitter and light samples of factor 0 (render.light_cutoff does not apply: the path "
+                        "tracer drops no light for being faint)");
+    else
+      a.skips.push_back("shadow rays: none (no light with a direction and no emitter with an area)");
+  } else if (a.directLights == 0) {
     a.skips.push_back("shadow rays: none (no light with a direction)");
   } else {
     std::vector<std::string> why{"lights behind the surface (N·L ≤ 0)"};

@@ -50,6 +50,31 @@ TEST(Info, AnalysisNamesModelsLightsAndSkips) {
     EXPECT_TRUE(contains(text, x)) << "missing '" << x << "' in:\n" << text;
 }
 
+// The path tracer lights by next-event estimation (path_integrator.h): one shadow ray per
+// vertex to each light without an area and to one point of each emitter with an area, not the
+// stratified area-light samples and cut-off of the other algorithms.
+TEST(Info, PathScenesDescribeNextEventEstimation) {
+  const char* scene = R"({"materials": {"white": {"model": "lambert", "kd": 0.7},
+      "glow": {"model": "lambert", "kd": 0, "emission": 2}},
+    "lights": [{"type": "ambient", "Ea": 0.01},
+               {"type": "point", "position": [0, 3, 0], "I": 5},
+               {"type": "area", "shape": "disc", "center": [0, 5, 0], "normal": [0, -1, 0], "radius": 1, "M": 3, "samples": 16}],
+    "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "white"},
+                {"type": "sphere", "center": [2, 1, 0], "radius": 0.5, "material": "glow"}],
+    "render": {"algorithm": "path", "max_depth": 4}})";
+  Scene s = parseScene(scene, "path.json");
+  std::string text = formatAnalysis(s, analyseScene(s));
+  for (const char* x : {"one to each of 1 light without an area", "each of 2 emitters with an area", "next-event estimation",
+                        "render.light_cutoff does not apply"})
+    EXPECT_TRUE(contains(text, x)) << "missing '" << x << "' in:\n" << text;
+  EXPECT_FALSE(contains(text, "stratified area-light samples")) << text;
+  // The same scene under Whitted keeps the light loop's lines.
+  s.render.algorithm = GlobalAlgorithm::Whitted;
+  text = formatAnalysis(s, analyseScene(s));
+  EXPECT_TRUE(contains(text, "16 stratified area-light samples per point")) << text;
+  EXPECT_FALSE(contains(text, "next-event estimation")) << text;
+}
+
 TEST(Info, TheProgramPrintsItAndFailsCleanly) {
   const std::string program = std::string(SPECTRAL_BINARY_DIR) + "/bin/spectral";
   if (!fs::exists(program)) GTEST_FAIL() << program << " is missing: build the 'spectral' target first";
