@@ -235,18 +235,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const bool lazy = packets && !reduced && !surface && integrator.missIsBlack();
   Film::Prepared<N> black;  // what a black sample adds: 0, to no spectral bin
   if (bins) black.lambda.fill(kLambdaMin), black.value.fill(0.0f);
-  // The sample's sampler (at pixel centres; otherwise made with its pixel offset), at the
-  // integrator's first dimension, and its wavelength draw u.
-  auto drawSampler = [&](Pending& p) {
-    if (opt_.pixelSampling == PixelSampling::Center)
-      p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(p.x), static_cast<std::uint32_t>(p.y), static_cast<std::uint32_t>(p.s));
-    Sampler& sampler = p.sampler;
-    sampler.setDimension(kSamplerDimWavelength);
-    const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
-    // Stratified over the pixel's samples; u < 1 always (xi < 1).
-    p.u = std::min((static_cast<float>(p.s) + xi) * invSpp, 0x1.fffffep-1f);
-    sampler.setDimension(kSamplerDimIntegrator);
-  };
+  // The sample's wavelengths from its draw u.
   auto drawWavelengths = [&](Pending& p) {
     // Built in place (the sample's slot is reused: trivially destructible values).
     if (opt_.sampling == WavelengthSampling::Even)
@@ -331,16 +320,20 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         p.y = y;
         p.s = s;
         p.offset = {0.5f, 0.5f};
+        p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
+        Sampler& sampler = p.sampler;
+        sampler.setDimension(kSamplerDimPixel);
         if (opt_.pixelSampling != PixelSampling::Center) {
-          p.sampler = Sampler(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(s));
-          Sampler& sampler = p.sampler;
-          sampler.setDimension(kSamplerDimPixel);
           const auto k = static_cast<int>((static_cast<std::uint64_t>(s) * strata.step + rotation) % spp);
           const auto j = opt_.pixelSampling == PixelSampling::Jitter ? sampler.get2D() : std::array<float, 2>{0.5f, 0.5f};
           p.offset[0] = (static_cast<float>(k % strata.nx) + j[0]) / static_cast<float>(strata.nx);
           p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
-        drawSampler(p);
+        sampler.setDimension(kSamplerDimWavelength);
+        const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
+        // Stratified over the pixel's samples; u < 1 always (xi < 1).
+        p.u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
+        sampler.setDimension(kSamplerDimIntegrator);
         if (!lazy) drawWavelengths(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
         ++counters.camera;
