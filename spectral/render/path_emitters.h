@@ -18,6 +18,11 @@
 
 namespace spectral {
 
+// Whether the path tracer samples the light as a point of its own (point, spot, directional,
+// goniometric: no area, one shadow ray per vertex); an area light is a PathEmitter instead, and
+// ambient light is not a physical source.
+inline bool pathSamplesAsPoint(const Light& l) { return !l.is<AmbientLight>() && !l.is<AreaLight>(); }
+
 struct PathEmitter {
   enum class Kind { AreaLight, Quad, Mesh, Sphere, Plane };
   Kind kind = Kind::Quad;

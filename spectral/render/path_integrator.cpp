@@ -21,10 +21,8 @@ bool finite(const Imath::V3f& v) { return std::isfinite(v.x) && std::isfinite(v.
 template <int N>
 PathIntegrator<N>::PathIntegrator(const Scene& scene, const EmbreeScene& geometry)
     : scene_(scene), geometry_(geometry), emitters_(scene) {
-  for (size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& l = scene.lights[i];
-    if (!l.is<AmbientLight>() && !l.is<AreaLight>()) pointLights_.push_back(static_cast<int>(i));
-  }
+  for (size_t i = 0; i < scene.lights.size(); ++i)
+    if (pathSamplesAsPoint(scene.lights[i])) pointLights_.push_back(static_cast<int>(i));
   maxDepth_ = scene.render.maxDepth;
   rouletteDepth_ = scene.render.path.rouletteDepth;
   stride_ = 3u + 3u * static_cast<std::uint32_t>(emitters_.all().size());

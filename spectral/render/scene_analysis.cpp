@@ -208,7 +208,7 @@ SceneAnalysis analyseScene(const Scene& scene) {
   const bool path = scene.render.algorithm == GlobalAlgorithm::Path;
   int pointLike = 0, emitters = 0;
   if (path) {
-    for (const Light& l : scene.lights) pointLike += !l.is<AmbientLight>() && !l.is<AreaLight>();
+    for (const Light& l : scene.lights) pointLike += pathSamplesAsPoint(l);
     const PathEmitters sources(scene);
     for (const PathEmitter& e : sources.all()) emitters += e.sampled();
     std::vector<std::string> to;
