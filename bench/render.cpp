@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "bench_util.h"
@@ -110,6 +111,51 @@ void BM_EmbreeRawIntersect8(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(rays.size()));
 }
 BENCHMARK(BM_EmbreeRawIntersect8)->Unit(benchmark::kMillisecond);
+
+// Raw rtcIntersect8 / rtcIntersect16 over the same rays taken along the rows, W at a time, as
+// the renderer's camera packets are (EmbreeScene::intersectPacket, kRayPacket = 16): what one
+// packet width costs per ray against the other.
+template <int W>
+void BM_EmbreeRawRowPacket(benchmark::State& state) {
+  static_assert(W == 8 || W == 16);
+  using Packet = std::conditional_t<W == 8, RTCRayHit8, RTCRayHit16>;
+  const Renderer r(benchScene(), primaryOptions(4));
+  const auto rays = primaryRays(r.camera());  // 320 × 240: whole packets
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  alignas(64) int valid[W];
+  for (int& v : valid) v = -1;
+  for (auto _ : state) {
+    unsigned hits = 0;
+    for (size_t b = 0; b < rays.size(); b += W) {
+      alignas(64) Packet p;
+      for (int k = 0; k < W; ++k) {
+        const Ray& ray = rays[b + static_cast<size_t>(k)];
+        p.ray.org_x[k] = ray.origin.x;
+        p.ray.org_y[k] = ray.origin.y;
+        p.ray.org_z[k] = ray.origin.z;
+        p.ray.dir_x[k] = ray.dir.x;
+        p.ray.dir_y[k] = ray.dir.y;
+        p.ray.dir_z[k] = ray.dir.z;
+        p.ray.tnear[k] = ray.tmin;
+        p.ray.tfar[k] = ray.tmax;
+        p.ray.time[k] = 0;
+        p.ray.mask[k] = ~0u;
+        p.ray.id[k] = 0;
+        p.ray.flags[k] = 0;
+        p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      if constexpr (W == 8) rtcIntersect8(valid, r.geometry().handle(), &ctx, &p);
+      else rtcIntersect16(valid, r.geometry().handle(), &ctx, &p);
+      for (int k = 0; k < W; ++k) hits += p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    }
+    benchmark::DoNotOptimize(hits);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rays.size()));
+}
+BENCHMARK(BM_EmbreeRawRowPacket<8>)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EmbreeRawRowPacket<16>)->Unit(benchmark::kMillisecond);
 
 // Our wrapper: rtcIntersect1 plus the exact hit point and normals.
 void BM_EmbreeSceneIntersect(benchmark::State& state) {

@@ -27,4 +27,16 @@ inline Imath::V3f unitVector(const Imath::V3f& v) {
   return Imath::V3f(v.x / l, v.y / l, v.z / l);
 }
 
+// −d/|d|, the unit vector back along a ray (to the viewer). A direction that is unit to float
+// rounding (|d|² within 1e-6 of 1; the camera's rays are normalised by PinholeCamera) is
+// reversed as it is: normalising it again changes nothing but the last bit, yet its square
+// root and divisions began every shading point's chain of dependent operations (bench_render:
+// 83.3 → 80.7 ns a primary ray). Its length then differs from 1 by at most 5e-7.
+inline Imath::V3f reversedUnit(const Imath::V3f& d) {
+  const float l2 = d.dot(d);
+  if (std::abs(l2 - 1.0f) <= 1e-6f) [[likely]]
+    return -d;
+  return unitVector(-d);
+}
+
 }  // namespace spectral

@@ -41,6 +41,8 @@ PinholeCamera::PinholeCamera(const Camera& c) : position_(c.position), width_(c.
   up_ = forward_.cross(right_);
   tanHalfY_ = std::tan(0.5f * c.fovDeg * std::numbers::pi_v<float> / 180.0f);
   tanHalfX_ = tanHalfY_ * static_cast<float>(c.width) / static_cast<float>(c.height);
+  twoOverW_ = 2.0f / static_cast<float>(c.width);
+  twoOverH_ = 2.0f / static_cast<float>(c.height);
 }
 
 

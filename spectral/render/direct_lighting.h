@@ -4,7 +4,7 @@
 // surface makes of it from a term the integrator passes (the local models, or Whitted's or
 // Hall's light terms). Integrators only choose where to evaluate a model; this file chooses
 // which light samples need a shadow ray, and traces them one by one or, for several shading
-// points at once, eight at a time (ShadowPacket).
+// points at once, kRayPacket at a time (ShadowPacket).
 //
 // A light sample gets no shadow ray (counted in RayCounters::shadowSkipped) when it cannot
 // contribute: its factor is 0 (outside a spot's cone or a goniometric table's range, behind an
@@ -87,8 +87,8 @@ struct AlwaysVisible {
   bool operator()(const Ray&, RayCounters&) const { return true; }
 };
 
-// Shadow rays of several shading points traced together, in Embree's 8-wide packets
-// (EmbreeScene::occluded8): what a light sample would bring is computed before its verdict and
+// Shadow rays of several shading points traced together, in Embree's packets
+// (EmbreeScene::occludedPacket): what a light sample would bring is computed before its verdict and
 // added to its point's sum once its packet is traced. The light loop hands its samples over
 // through PacketVisibility; trace() must run before the sums are read.
 template <int N>
@@ -102,12 +102,12 @@ class ShadowPacket {
     rays_[count_] = shadow;
     L_[count_] = L;
     sum_[count_] = sum;
-    if (++count_ == 8) trace();
+    if (++count_ == kRayPacket) trace();
   }
   void trace() {
     if (count_ == 0) return;
-    bool blocked[8];
-    geometry_.occluded8(rays_.data(), count_, blocked);
+    bool blocked[kRayPacket];
+    geometry_.occludedPacket(rays_.data(), count_, blocked);
     for (int k = 0; k < count_; ++k)
       if (!blocked[k]) *sum_[k] += L_[k];
     count_ = 0;
@@ -115,9 +115,9 @@ class ShadowPacket {
 
  private:
   const EmbreeScene& geometry_;
-  std::array<Ray, 8> rays_;
-  std::array<SampledSpectrum<N>, 8> L_;
-  std::array<SampledSpectrum<N>*, 8> sum_{};
+  std::array<Ray, kRayPacket> rays_;
+  std::array<SampledSpectrum<N>, kRayPacket> L_;
+  std::array<SampledSpectrum<N>*, kRayPacket> sum_{};
   int count_ = 0;
 };
 // The visibility of one shading point whose shadow rays go into a packet: its light samples'

@@ -428,8 +428,9 @@ namespace {
 bool blockedTfar(float tfar) { return tfar < 0.0f && std::isinf(tfar); }
 
 // Lanes k < count of a packet from rays[k], the others repeating the first ray, masked off.
-void fillRay8(const Ray* rays, int count, RTCRay8& p, int* valid) {
-  for (int k = 0; k < 8; ++k) {
+template <class Packet>
+void fillPacket(const Ray* rays, int count, Packet& p, int* valid) {
+  for (int k = 0; k < kRayPacket; ++k) {
     const Ray& r = rays[k < count ? k : 0];
     valid[k] = k < count ? -1 : 0;
     p.org_x[k] = r.origin.x;
@@ -448,35 +449,35 @@ void fillRay8(const Ray* rays, int count, RTCRay8& p, int* valid) {
 }
 }  // namespace
 
-void EmbreeScene::intersect8(const Ray* rays, int count, Hit* hits, bool* found) const {
-  count = std::clamp(count, 0, 8);
+void EmbreeScene::intersectPacket(const Ray* rays, int count, Hit* hits, bool* found) const {
+  count = std::clamp(count, 0, kRayPacket);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT: with it, bench_render's primary rays took 4 ns
   // more each (99 against 95 ns), and the hits are the same.
-  alignas(32) int valid[8];
-  alignas(32) RTCRayHit8 p;
-  fillRay8(rays, count, p.ray, valid);
-  for (int k = 0; k < 8; ++k) {
+  alignas(64) int valid[kRayPacket];
+  alignas(64) RTCRayHit16 p;
+  fillPacket(rays, count, p.ray, valid);
+  for (int k = 0; k < kRayPacket; ++k) {
     p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     p.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
     p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
-  if (count > 0) rtcIntersect8(valid, impl_->scene, &ctx, &p);
+  if (count > 0) rtcIntersect16(valid, impl_->scene, &ctx, &p);
   for (int k = 0; k < count; ++k) {
     found[k] = p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     if (found[k]) finishHit(rays[k], p.hit.geomID[k], p.hit.primID[k], p.ray.tfar[k], p.hit.u[k], p.hit.v[k], hits[k]);
   }
 }
 
-void EmbreeScene::occluded8(const Ray* rays, int count, bool* blocked) const {
-  count = std::clamp(count, 0, 8);
+void EmbreeScene::occludedPacket(const Ray* rays, int count, bool* blocked) const {
+  count = std::clamp(count, 0, kRayPacket);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  alignas(32) int valid[8];
-  alignas(32) RTCRay8 p;
-  fillRay8(rays, count, p, valid);
-  if (count > 0) rtcOccluded8(valid, impl_->scene, &ctx, &p);
+  alignas(64) int valid[kRayPacket];
+  alignas(64) RTCRay16 p;
+  fillPacket(rays, count, p, valid);
+  if (count > 0) rtcOccluded16(valid, impl_->scene, &ctx, &p);
   for (int k = 0; k < count; ++k) blocked[k] = blockedTfar(p.tfar[k]);
 }
 

@@ -13,6 +13,12 @@ typedef struct RTCSceneTy* RTCScene;
 
 namespace spectral {
 
+// Rays per packet of intersectPacket and occludedPacket: Embree's 16-wide packets. For the
+// renderer's rows of camera rays one costs 7.2 ns a ray against 8.9 ns for 8-wide packets
+// (bench_render BM_EmbreeRawRowPacket/8 and /16); where the CPU is narrower, Embree traces it
+// as narrower packets.
+inline constexpr int kRayPacket = 16;
+
 class EmbreeScene {
  public:
   // Throws std::invalid_argument naming the shape for degenerate or non-finite geometry, and
@@ -24,17 +30,17 @@ class EmbreeScene {
 
   // Closest hit with t in [ray.tmin, ray.tmax]; fills hit and returns true, or returns false.
   bool intersect(const Ray& ray, Hit& hit) const;
-  // The closest hits of count ≤ 8 rays in one of Embree's 8-wide packets: found[i] and hits[i]
+  // The closest hits of count ≤ kRayPacket rays in one of Embree's packets: found[i] and hits[i]
   // as intersect(rays[i], hits[i]) would give them (the same t for spheres and planes, which are
   // intersected by the same code per ray; quads and meshes by Embree's packet kernels, which may
   // round t, u, v in the last bit differently). For coherent rays (a pixel's or a row's camera
-  // rays) a packet costs a fraction of 8 single queries (bench_render BM_EmbreeRawIntersect8).
-  void intersect8(const Ray* rays, int count, Hit* hits, bool* found) const;
+  // rays) a packet costs a fraction of as many single queries (bench_render BM_EmbreeRawRowPacket).
+  void intersectPacket(const Ray* rays, int count, Hit* hits, bool* found) const;
   // Whether anything lies on the ray with t in [ray.tmin, ray.tmax] (shadow rays).
   bool occluded(const Ray& ray) const;
-  // blocked[i] = occluded(rays[i]) for count ≤ 8 rays, traced as one of Embree's 8-wide packets
+  // blocked[i] = occluded(rays[i]) for count ≤ kRayPacket rays, traced as one of Embree's packets
   // (shadow rays of neighbouring shading points, direct_lighting.h's ShadowPacket).
-  void occluded8(const Ray* rays, int count, bool* blocked) const;
+  void occludedPacket(const Ray* rays, int count, bool* blocked) const;
 
   // The committed Embree scene and device (for benchmarks that call rtcIntersect1 directly).
   RTCScene handle() const;

@@ -75,7 +75,7 @@ class Integrator {
     (void)first;
     return Li(ray, w, sampler, counters);
   }
-  // out[k] = LiFrom(samples[k]) for k < count ≤ 8 (the renderer's packet of camera samples).
+  // out[k] = LiFrom(samples[k]) for k < count ≤ kRayPacket (the renderer's packet of camera samples).
   // This default shades them one by one; an integrator that can trace their rays together
   // overrides it (LocalIntegrator: the shadow rays in packets), with the same results up to
   // the order of a sum.

@@ -49,7 +49,7 @@ template <int N>
 void LocalIntegrator<N>::LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
                                       RayCounters& counters) const {
   ShadowPacket<N> packet(geometry_);
-  std::array<SampledSpectrum<N>, 8> lit;  // Σ over each point's clear shadow rays
+  std::array<SampledSpectrum<N>, kRayPacket> lit;  // Σ over each point's clear shadow rays
   for (int k = 0; k < count; ++k) {
     const PacketSample<N>& s = samples[k];
     if (s.first) out[k] = shadeWith(*s.ray, *s.first, *s.w, *s.sampler, counters, PacketVisibility<N>{packet, &lit[k]});
@@ -83,7 +83,7 @@ SampledSpectrum<N> LocalIntegrator<N>::shadeWith(const Ray& ray, const Hit& hit,
   }();
 
   // Surfaces are two-sided: both normals turn to the side the ray came from.
-  const Imath::V3f A = unitVector(-ray.dir);
+  const Imath::V3f A = reversedUnit(ray.dir);
   Imath::V3f Ng = hit.Ng, Ns = hit.Ns;
   if (Ng.dot(A) < 0.0f) {
     Ng = -Ng;

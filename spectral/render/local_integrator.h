@@ -22,7 +22,7 @@ class LocalIntegrator : public SceneIntegrator<N> {
                         RayCounters& counters) const override;
   SampledSpectrum<N> LiFrom(const Ray& ray, const Hit* first, const SampledWavelengths<N>& w, Sampler& sampler,
                             RayCounters& counters) const override;
-  // The packet's shadow rays traced together, eight at a time (direct_lighting.h's ShadowPacket).
+  // The packet's shadow rays traced together, kRayPacket at a time (direct_lighting.h's ShadowPacket).
   void LiFromPacket(const PacketSample<N>* samples, int count, SampledSpectrum<N>* out,
                     RayCounters& counters) const override;
   bool startsFromHit() const override { return true; }

@@ -102,7 +102,7 @@ typename RecursiveTracer<N>::Interface RecursiveTracer<N>::interfaceAt(const Ray
   s.material = scene_.shapes[hit.shape].material;
   s.mat = &scene_.materials[s.material];
   s.P = hit.P;
-  s.A = unitVector(-ray.dir);
+  s.A = reversedUnit(ray.dir);
   s.entering = hit.Ng.dot(ray.dir) < 0.0f;
   s.Ng = s.entering ? hit.Ng : -hit.Ng;
   s.Ns = s.entering ? hit.Ns : -hit.Ns;

@@ -215,8 +215,8 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const ReducedIntegrator<N>* reduced = choice.reduced.get();
   const ReducedIntegrator<N>* surface = choice.surface.get();
   const bool bins = film.options().spectralBins > 0;
-  // Camera rays in packets of 8 consecutive samples (a pixel's, or a row's at low spp), whose
-  // closest hits Embree finds together (EmbreeScene::intersect8) and hands to the integrator
+  // Camera rays in packets of kRayPacket consecutive samples (a pixel's, or a row's at low spp),
+  // whose closest hits Embree finds together (EmbreeScene::intersectPacket) and hands to the integrator
   // (LiFrom: not traced twice); when the integrator would trace the camera ray again anyway,
   // one at a time (Li).
   const bool packets = surface || (reduced ? reduced->startsFromHit() : integrator.startsFromHit());
@@ -243,13 +243,13 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
     else
       new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, p.u));
   };
-  std::array<Pending, 8> batch;
-  std::array<Ray, 8> rays;
-  std::array<Hit, 8> hits;
-  bool found[8] = {};
+  std::array<Pending, kRayPacket> batch;
+  std::array<Ray, kRayPacket> rays;
+  std::array<Hit, kRayPacket> hits;
+  bool found[kRayPacket] = {};
   int count = 0;
-  std::array<PacketSample<N>, 8> full;  // the samples of a packet the full integrator shades
-  std::array<SampledSpectrum<N>, 8> radiance;  // and their radiance
+  std::array<PacketSample<N>, kRayPacket> full;  // the samples of a packet the full integrator shades
+  std::array<SampledSpectrum<N>, kRayPacket> radiance;  // and their radiance
 
   auto add = [&](const Pending& p, const Film::Prepared<N>& prep) {
     if (single)
@@ -260,11 +260,11 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   // Shades the batch's samples and adds them to the film: those of the per-surface or
   // separable reduction one by one, then the others as one packet (LiFromPacket).
   auto flush = [&] {
-    if (packets) geometry_->intersect8(rays.data(), count, hits.data(), found);
+    if (packets) geometry_->intersectPacket(rays.data(), count, hits.data(), found);
     if (lazy)
       for (int k = 0; k < count; ++k)
         if (found[k]) drawWavelengths(batch[static_cast<size_t>(k)]);
-    int which[8], m = 0;
+    int which[kRayPacket], m = 0;
     for (int k = 0; k < count; ++k) {
       Pending& p = batch[static_cast<size_t>(k)];
       if (lazy && !found[k]) {
@@ -337,7 +337,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
         if (!lazy) drawWavelengths(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
         ++counters.camera;
-        if (++count == 8) flush();
+        if (++count == kRayPacket) flush();
       }
     }
   flush();

@@ -186,11 +186,11 @@ Scene everyKindOfShape() {
 }
 }  // namespace
 
-// intersect8 against intersect, ray by ray, on every kind of shape (sphere and plane: user
+// intersectPacket against intersect, ray by ray, on every kind of shape (sphere and plane: user
 // geometry, the same double-precision code per ray, so the same hit exactly; quad and box mesh:
 // Embree's packet kernels, within 1e-5 of t and of the barycentrics, float rounding of the
-// same formulas), in packets of 1 to 8 rays, with misses among them.
-TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
+// same formulas), in packets of 1 to kRayPacket rays, with misses among them.
+TEST(EmbreeScene, PacketFindsWhatSingleRaysFind) {
   const Scene s = everyKindOfShape();
   const EmbreeScene es(s);
   std::vector<Ray> rays;
@@ -199,11 +199,11 @@ TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
     rays.push_back(ray({0, 0.5f, -6}, {std::sin(a), 0.35f - 0.02f * static_cast<float>(i % 7) * 4.0f, std::cos(a)}));
   }
   int kinds[4] = {}, misses = 0;
-  for (int count = 1; count <= 8; ++count)
+  for (int count = 1; count <= kRayPacket; ++count)
     for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
-      Hit hits[8];
-      bool found[8];
-      es.intersect8(&rays[start], count, hits, found);
+      Hit hits[kRayPacket];
+      bool found[kRayPacket];
+      es.intersectPacket(&rays[start], count, hits, found);
       for (int k = 0; k < count; ++k) {
         Hit h;
         const bool f = es.intersect(rays[start + static_cast<size_t>(k)], h);
@@ -232,9 +232,9 @@ TEST(EmbreeScene, PacketOfEightFindsWhatSingleRaysFind) {
   EXPECT_GT(misses, 0);
 }
 
-// occluded8 against occluded, ray by ray, on every kind of shape, in packets of 1 to 8 segments
+// occludedPacket against occluded, ray by ray, on every kind of shape, in packets of 1 to kRayPacket segments
 // from points on a circle through the shapes (blocked) or ending before them (clear).
-TEST(EmbreeScene, PacketOfEightOccludesAsSingleRays) {
+TEST(EmbreeScene, PacketOccludesAsSingleRays) {
   const Scene s = everyKindOfShape();
   const EmbreeScene es(s);
   std::vector<Ray> rays;
@@ -250,10 +250,10 @@ TEST(EmbreeScene, PacketOfEightOccludesAsSingleRays) {
     rays.push_back(r);
   }
   int blocked = 0, clear = 0;
-  for (int count = 1; count <= 8; ++count)
+  for (int count = 1; count <= kRayPacket; ++count)
     for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
-      bool packet[8];
-      es.occluded8(&rays[start], count, packet);
+      bool packet[kRayPacket];
+      es.occludedPacket(&rays[start], count, packet);
       for (int k = 0; k < count; ++k) {
         const bool single = es.occluded(rays[start + static_cast<size_t>(k)]);
         ASSERT_EQ(packet[k], single) << start + static_cast<size_t>(k);

@@ -216,16 +216,16 @@ TEST(Render, LocalIntegratorHandedTheHitGivesLi) {
   EXPECT_EQ(hits, 2);
 }
 
-// LiFromPacket (integrator.h): the local integrator shading up to 8 camera samples with their
+// LiFromPacket (integrator.h): the local integrator shading up to kRayPacket camera samples with their
 // shadow rays traced together (ShadowPacket) gives what LiFrom gives for each, to the rounding
 // of a sum's order (a few ulps: relative 1e-6), and counts the same work. The scene has a point
 // in the sphere's shadow, misses, fog, an OpenGL material with a light's unshadowed ambient
-// part, and a 3 × 3-sample area light, so one point alone fills a packet before it is shaded.
+// part, and a 4 × 4-sample area light, so one point alone fills a packet before it is shaded.
 TEST(Render, LocalIntegratorPacketGivesLiFromEach) {
   Scene s = exampleScene();
   s.lights[1] = build::pointLight({1, 5, -2}, Spectrum::blackbody(3200).scaled(1e-5f));
   s.lights[1].opengl.ambient = Spectrum::constant(0.02f);
-  s.lights.push_back(build::quadAreaLight({-2, 4, -2}, {1, 0, 0}, {0, 0, 1}, Spectrum::constant(3.0f), 9));
+  s.lights.push_back(build::quadAreaLight({-2, 4, -2}, {1, 0, 0}, {0, 0, 1}, Spectrum::constant(3.0f), 16));
   s.lights.push_back(build::pointLight({-3, 2, -4}, Spectrum::constant(2.0f)));
   s.materials.push_back(build::material("gl", OpenGLModel{}, Spectrum::constant(0.5f), Spectrum::constant(0.3f), 20));
   s.shapes.push_back(build::sphere({1.6f, 0.4f, -0.5f}, 0.4f, static_cast<int>(s.materials.size()) - 1));
@@ -244,13 +244,13 @@ TEST(Render, LocalIntegratorPacketGivesLiFromEach) {
     rays.push_back(r);
   }
   int misses = 0, inShadow = 0;
-  for (int count = 1; count <= 8; ++count)
+  for (int count = 1; count <= kRayPacket; ++count)
     for (size_t start = 0; start + static_cast<size_t>(count) <= rays.size(); start += static_cast<size_t>(count)) {
-      Hit hits[8];
-      bool found[8];
-      SampledWavelengths<8> w[8];
+      Hit hits[kRayPacket];
+      bool found[kRayPacket];
+      SampledWavelengths<8> w[kRayPacket];
       std::vector<Sampler> a, b;
-      PacketSample<8> packet[8];
+      PacketSample<8> packet[kRayPacket];
       for (int k = 0; k < count; ++k) {
         const auto i = static_cast<std::uint32_t>(start) + static_cast<std::uint32_t>(k);
         found[k] = geo.intersect(rays[start + static_cast<size_t>(k)], hits[k]);
@@ -261,7 +261,7 @@ TEST(Render, LocalIntegratorPacketGivesLiFromEach) {
       for (int k = 0; k < count; ++k)
         packet[k] = {&rays[start + static_cast<size_t>(k)], found[k] ? &hits[k] : nullptr, &w[k], &b[static_cast<size_t>(k)]};
       RayCounters ca, cb;
-      SampledSpectrum<8> out[8];
+      SampledSpectrum<8> out[kRayPacket];
       integ.LiFromPacket(packet, count, out, cb);
       for (int k = 0; k < count; ++k) {
         const Ray& r = rays[start + static_cast<size_t>(k)];
