@@ -10,10 +10,11 @@
 //               everywhere, so a sample position may carry another sample's wavelengths.
 //   wavelengths Even: exactly the ray tracer's set for sample s (u = (s + ½)/spp, the hero in
 //               block evenHeroBlock(s, N)), the same in every pixel as there. Visible / Uniform
-//               (hero sampling): one draw per pass, u = (s + ξ_s)/spp with ξ_s from the pass's
-//               sampler: stratified over the passes as the ray tracer stratifies a pixel's
-//               samples, but shared by all pixels of a pass (the colour noise of a pass is
-//               correlated across the image instead of independent per pixel).
+//               (hero sampling): one draw per pass, heroDraw(s, spp, N, ξ_s, ρ) with ξ_s from
+//               the pass's sampler and ρ from the sampler of pass 0xFFFFFFFF: the N·spp
+//               wavelengths stratified over the passes as the ray tracer stratifies a pixel's,
+//               but shared by all pixels of a pass (the colour noise of a pass is correlated
+//               across the image instead of independent per pixel).
 // Both are snapped to the fixed-point grid (fixed_point.h) when rasterised: a sample lies within
 // 2^-9 pixel of the ray tracer's.
 // The pass's sampler is Sampler(seed, 0xFFFFFFFF, 0xFFFFFFFF, s): no pixel has that index.
@@ -52,11 +53,15 @@ template <int N>
 SampledWavelengths<N> passWavelengths(const RenderOptions& o, int s) {
   Sampler sampler = passSampler(o, s);
   sampler.setDimension(kSamplerDimWavelength);
-  const float xi = o.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
-  const float u = std::min((static_cast<float>(s) + xi) / static_cast<float>(o.spp), 0x1.fffffep-1f);
-  return o.sampling == WavelengthSampling::Even
-             ? SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N))
-             : SampledWavelengths<N>::make(o.sampling, u);
+  if (o.sampling == WavelengthSampling::Even) {
+    const float u = std::min((static_cast<float>(s) + 0.5f) / static_cast<float>(o.spp), 0x1.fffffep-1f);
+    return SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N));
+  }
+  // The shift ρ, one for the whole image (its pixels share every pass): the passes' sampler
+  // for a pass index no pass has.
+  Sampler image = passSampler(o, -1);
+  image.setDimension(kSamplerDimWavelength);
+  return SampledWavelengths<N>::make(o.sampling, heroDraw(s, o.spp, N, sampler.get1D(), image.get1D()));
 }
 
 }  // namespace spectral

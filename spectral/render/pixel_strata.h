@@ -2,6 +2,7 @@
 // (renderer.cpp) and the scan-line path (spectral/raster), so that both sample the same
 // sub-pixel grid and the same even wavelength grid.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 
@@ -38,6 +39,28 @@ inline int evenHeroBlock(int s, int n) {
   if (n < 2) return 0;
   const int c = s % n, half = n / 2;
   return c < half ? 2 * (half - 1 - c) : 2 * (c - half) + 1;
+}
+
+// Hero sampling (Visible, Uniform): sample s of S carries the N rotated draws u_s + i/N mod 1
+// (wavelengths.h), from
+//   u_s = (c_s + ξ_s)/(S·N) + ρ mod 1,   c_s = N·s + ⌊s·g/S⌋,   g = gcd(N, S),
+// ξ_s the sample's own uniform draw and ρ one uniform shift for all of a pixel's samples. The
+// lanes of sample s lie in the cells c_s + i·S (mod S·N) of width 1/(S·N), shifted by ρ; and
+// the c_s are distinct mod S (s = q·S/g + t: N·s ≡ N·t (mod S) runs over the multiples of g as
+// t runs over 0 … S/g − 1, and ⌊s·g/S⌋ = q adds 0 … g − 1), so the N·S wavelengths of a pixel
+// take the N·S cells once each: one jittered stratification of the whole range, where
+// u_s = (s + ξ_s)/S alone left N lanes in each cell of width 1/S. The heroes keep one per
+// stratum of width 1/S (⌊c_s/N⌋ = s), and ρ (a Cranley–Patterson rotation) makes each hero
+// uniform on [0, 1) by itself, as a path that follows the hero alone (dispersion) needs. One
+// sample (S = 1) takes u = ξ, uniform already.
+inline float heroDraw(int s, int spp, int n, float xi, float shift) {
+  if (spp <= 1) return xi;
+  const auto S = static_cast<std::uint64_t>(spp), N = static_cast<std::uint64_t>(n > 0 ? n : 1);
+  const std::uint64_t g = std::gcd(S, N), si = static_cast<std::uint64_t>(s);
+  const std::uint64_t cell = N * si + si * g / S;
+  double u = (static_cast<double>(cell) + static_cast<double>(xi)) / static_cast<double>(S * N) + static_cast<double>(shift);
+  if (u >= 1.0) u -= 1.0;
+  return std::min(static_cast<float>(u), 0x1.fffffep-1f);  // < 1 after rounding to float
 }
 
 }  // namespace spectral

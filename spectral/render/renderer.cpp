@@ -215,6 +215,7 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const ReducedIntegrator<N>* reduced = choice.reduced.get();
   const ReducedIntegrator<N>* surface = choice.surface.get();
   const bool bins = film.options().spectralBins > 0;
+  const bool hero = opt_.sampling != WavelengthSampling::Even;
   // Camera rays in packets of kRayPacket consecutive samples (a pixel's, or a row's at low spp),
   // whose closest hits Embree finds together (EmbreeScene::intersectPacket) and hands to the integrator
   // (LiFrom: not traced twice); when the integrator would trace the camera ray again anyway,
@@ -314,6 +315,14 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           opt_.pixelSampling == PixelSampling::Center
               ? 0
               : Sampler::mix(opt_.seed ^ 0xA5A5A5A5u ^ (static_cast<std::uint64_t>(x) << 32 | static_cast<std::uint32_t>(y))) % spp;
+      // The shift ρ of the pixel's hero draws (heroDraw, pixel_strata.h): one per pixel, from a
+      // sample index no sample has.
+      float shift = 0.0f;
+      if (hero && opt_.spp > 1) {
+        Sampler pixel(seedKey, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), 0xFFFFFFFFu);
+        pixel.setDimension(kSamplerDimWavelength);
+        shift = pixel.get1D();
+      }
       for (int s = 0; s < opt_.spp; ++s) {
         Pending& p = batch[static_cast<size_t>(count)];
         p.x = x;
@@ -330,9 +339,9 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
         sampler.setDimension(kSamplerDimWavelength);
-        const float xi = opt_.sampling == WavelengthSampling::Even ? 0.5f : sampler.get1D();
-        // Stratified over the pixel's samples; u < 1 always (xi < 1).
-        p.u = std::min((static_cast<float>(s) + xi) * invSpp, 0x1.fffffep-1f);
+        // Even: the midpoint of stratum s of the pixel's S (evenHeroBlock places it); hero
+        // sampling: all N·S wavelengths of the pixel stratified (heroDraw). u < 1 always.
+        p.u = hero ? heroDraw(s, opt_.spp, N, sampler.get1D(), shift) : std::min((static_cast<float>(s) + 0.5f) * invSpp, 0x1.fffffep-1f);
         sampler.setDimension(kSamplerDimIntegrator);
         if (!lazy) drawWavelengths(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));

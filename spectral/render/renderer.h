@@ -37,8 +37,8 @@ struct RenderOptions {
   int spp = 16;         // samples per pixel, ≥ 1
   std::uint64_t seed = 1;
   int threads = 0;      // 0: all hardware threads
-  // Hero wavelengths: one draw per sample, stratified over the pixel's samples
-  // (u = (s + ξ)/spp); Even: the deterministic midpoint grid, u = (s + ½)/spp.
+  // Hero wavelengths: one draw per sample, all N·spp wavelengths of a pixel stratified
+  // together (heroDraw, pixel_strata.h); Even: the deterministic midpoint grid, u = (s + ½)/spp.
   WavelengthSampling sampling = WavelengthSampling::Visible;
   PixelSampling pixelSampling = PixelSampling::Jitter;
   int tileSize = 16;    // pixels per tile side

@@ -94,8 +94,10 @@ TEST(CompareBench, SweepsBothRenderersAndWritesPageCsvAndIndex) {
   EXPECT_GT(e1, 1.5 * e4);
   EXPECT_GT(e4, 1.5 * e16);
   // With every skip off the grey floor loses its exact colour (the per-surface wavelength
-  // reduction): at 16 spp its colour noise shows in the error.
-  EXPECT_GT(std::stod(rows[6][7]), 1.5 * e16);
+  // reduction): at 16 spp its colour noise shows in the error. (Since a pixel's N·S wavelengths
+  // are stratified together (heroDraw, pixel_strata.h) that noise is smaller: the ratio, 2.6
+  // before, was 1.34 when it was made.)
+  EXPECT_GT(std::stod(rows[6][7]), 1.2 * e16);
   // POV-Ray's error against ours includes the model difference and its own noise: not below its noise alone by much.
   EXPECT_GT(std::stod(rows[7][10]), 0.5 * std::stod(rows[7][7]));
 
