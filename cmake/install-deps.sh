@@ -9,26 +9,25 @@ pkgs=(cmake g++ make pkg-config git python3
       chromium nodejs)  # chromium + node: the report's browser test (tests/report)
 # npm ships inside some nodejs builds (NodeSource); Debian's own nodejs needs the npm package.
 command -v npm >/dev/null 2>&1 || pkgs+=(npm)
-missing=()
-for p in "${pkgs[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
+# Installs those of the packages given that are not installed yet (with their recommended
+# packages when the first argument is --recommends); nothing when all are there.
+install_missing() {
+  local recommends=--no-install-recommends
+  if [[ $1 == --recommends ]]; then
+    recommends=
+    shift
+  fi
+  local missing=() p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]})) || return 0
   echo "install-deps: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+  apt-get install -y -q ${recommends:+"$recommends"} "${missing[@]}"
+}
+install_missing "${pkgs[@]}"
 # OpenMPI for `mpirun -np K spectral render` (spectral/mpi, tests/mpi): installed with its
 # recommended packages (hwloc's plugins, PMIx), as the tests were run with them.
-mpi=(openmpi-bin libopenmpi-dev)
-mpi_missing=()
-for p in "${mpi[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || mpi_missing+=("$p")
-done
-if ((${#mpi_missing[@]})); then
-  echo "install-deps: installing ${mpi_missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q "${mpi_missing[@]}"
-fi
+install_missing --recommends openmpi-bin libopenmpi-dev
