@@ -5,7 +5,8 @@
 //    in place of the plane: ns_per_ray (one thread, 320×240 primary rays with shading and shadow
 //    rays) grows ~ log T with the BVH's depth; build_s and bytes_per_triangle (the growth of the
 //    process's resident memory over the renderer's construction, per triangle: our copy of the
-//    mesh and Embree's BVH) are reported beside it;
+//    mesh and Embree's BVH) are reported beside it, and raw_ns_per_ray: Embree's two queries of
+//    each camera ray alone (rtcIntersect1, rtcOccluded1 of the shadow ray), one ray at a time;
 //  - BM_Threads: the whole render() (TBB) on 1 and 2 threads, wall time: the speed-up is the
 //    ratio of the two rows of one run.
 //
@@ -87,6 +88,12 @@ void BM_Triangles(benchmark::State& state) {
   const double build = secondsSince(t0);
   const double grown = residentBytes() - before;
   state.counters["ns_per_ray"] = timePixels(state, r);
+  // Embree's part: raw rtcIntersect1 of the camera rays and rtcOccluded1 of each hit's shadow
+  // ray to the point light, one at a time (bench_util.h; best of three passes). The renderer
+  // traces them in packets, but what grows with the mesh is this traversal.
+  const Imath::V3f light = std::get<PointLight>(s.lights[1].params).position;
+  state.counters["raw_ns_per_ray"] =
+      1e9 * bench::bestSecondsPerRay(r, 3, [&](RTCScene g, const std::vector<Ray>& rays) { return bench::rawEmbreeShadowPass(g, rays, light); });
   state.counters["triangles"] = triangles;
   state.counters["build_s"] = build;
   state.counters["bytes_per_triangle"] = grown / triangles;
