@@ -71,6 +71,25 @@ void BM_EmbreeRawIntersectAndShadow(benchmark::State& state) {
 }
 BENCHMARK(BM_EmbreeRawIntersectAndShadow)->Unit(benchmark::kMillisecond);
 
+// Lane k of a raw Embree packet (RTCRayHit8 or RTCRayHit16) set to the ray, with no hit yet.
+template <class Packet>
+void setRawLane(Packet& p, int k, const Ray& ray) {
+  p.ray.org_x[k] = ray.origin.x;
+  p.ray.org_y[k] = ray.origin.y;
+  p.ray.org_z[k] = ray.origin.z;
+  p.ray.dir_x[k] = ray.dir.x;
+  p.ray.dir_y[k] = ray.dir.y;
+  p.ray.dir_z[k] = ray.dir.z;
+  p.ray.tnear[k] = ray.tmin;
+  p.ray.tfar[k] = ray.tmax;
+  p.ray.time[k] = 0;
+  p.ray.mask[k] = ~0u;
+  p.ray.id[k] = 0;
+  p.ray.flags[k] = 0;
+  p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+}
+
 // Raw rtcIntersect8 over the same rays in 4 × 2 pixel blocks (320 × 240 divides evenly): what a
 // packet of coherent camera rays costs per ray, against rtcIntersect1's.
 void BM_EmbreeRawIntersect8(benchmark::State& state) {
@@ -86,23 +105,7 @@ void BM_EmbreeRawIntersect8(benchmark::State& state) {
     for (int y = 0; y < h; y += 2)
       for (int x = 0; x < w; x += 4) {
         RTCRayHit8 p;
-        for (int k = 0; k < 8; ++k) {
-          const Ray& ray = rays[static_cast<size_t>((y + k / 4) * w + x + k % 4)];
-          p.ray.org_x[k] = ray.origin.x;
-          p.ray.org_y[k] = ray.origin.y;
-          p.ray.org_z[k] = ray.origin.z;
-          p.ray.dir_x[k] = ray.dir.x;
-          p.ray.dir_y[k] = ray.dir.y;
-          p.ray.dir_z[k] = ray.dir.z;
-          p.ray.tnear[k] = ray.tmin;
-          p.ray.tfar[k] = ray.tmax;
-          p.ray.time[k] = 0;
-          p.ray.mask[k] = ~0u;
-          p.ray.id[k] = 0;
-          p.ray.flags[k] = 0;
-          p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
+        for (int k = 0; k < 8; ++k) setRawLane(p, k, rays[static_cast<size_t>((y + k / 4) * w + x + k % 4)]);
         rtcIntersect8(valid, r.geometry().handle(), &ctx, &p);
         for (int k = 0; k < 8; ++k) hits += p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
       }
@@ -129,23 +132,7 @@ void BM_EmbreeRawRowPacket(benchmark::State& state) {
     unsigned hits = 0;
     for (size_t b = 0; b < rays.size(); b += W) {
       alignas(64) Packet p;
-      for (int k = 0; k < W; ++k) {
-        const Ray& ray = rays[b + static_cast<size_t>(k)];
-        p.ray.org_x[k] = ray.origin.x;
-        p.ray.org_y[k] = ray.origin.y;
-        p.ray.org_z[k] = ray.origin.z;
-        p.ray.dir_x[k] = ray.dir.x;
-        p.ray.dir_y[k] = ray.dir.y;
-        p.ray.dir_z[k] = ray.dir.z;
-        p.ray.tnear[k] = ray.tmin;
-        p.ray.tfar[k] = ray.tmax;
-        p.ray.time[k] = 0;
-        p.ray.mask[k] = ~0u;
-        p.ray.id[k] = 0;
-        p.ray.flags[k] = 0;
-        p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-      }
+      for (int k = 0; k < W; ++k) setRawLane(p, k, rays[b + static_cast<size_t>(k)]);
       if constexpr (W == 8) rtcIntersect8(valid, r.geometry().handle(), &ctx, &p);
       else rtcIntersect16(valid, r.geometry().handle(), &ctx, &p);
       for (int k = 0; k < W; ++k) hits += p.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
