@@ -53,15 +53,17 @@ template <int N>
 SampledWavelengths<N> passWavelengths(const RenderOptions& o, int s) {
   Sampler sampler = passSampler(o, s);
   sampler.setDimension(kSamplerDimWavelength);
-  if (o.sampling == WavelengthSampling::Even) {
-    const float u = std::min((static_cast<float>(s) + 0.5f) / static_cast<float>(o.spp), 0x1.fffffep-1f);
-    return SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N));
+  const SampleWavelengths<N> draws(o.sampling, o.spp);
+  float xi = 0.5f, shift = 0.0f;
+  if (draws.hero()) {
+    xi = sampler.get1D();
+    // The shift ρ, one for the whole image (its pixels share every pass): the passes' sampler
+    // for a pass index no pass has.
+    Sampler image = passSampler(o, -1);
+    image.setDimension(kSamplerDimWavelength);
+    shift = image.get1D();
   }
-  // The shift ρ, one for the whole image (its pixels share every pass): the passes' sampler
-  // for a pass index no pass has.
-  Sampler image = passSampler(o, -1);
-  image.setDimension(kSamplerDimWavelength);
-  return SampledWavelengths<N>::make(o.sampling, heroDraw(s, o.spp, N, sampler.get1D(), image.get1D()));
+  return draws.wavelengths(s, draws.draw(s, xi, shift));
 }
 
 }  // namespace spectral

@@ -427,9 +427,11 @@ namespace {
 // Embree's verdict on an occlusion query: it sets tfar to −∞ when something blocks the ray.
 bool blockedTfar(float tfar) { return tfar < 0.0f && std::isinf(tfar); }
 
+// The packets below are Embree's 16-wide ones.
+static_assert(kRayPacket == 16, "intersectPacket and occludedPacket use RTCRayHit16 and RTCRay16");
+
 // Lanes k < count of a packet from rays[k], the others repeating the first ray, masked off.
-template <class Packet>
-void fillPacket(const Ray* rays, int count, Packet& p, int* valid) {
+void fillPacket(const Ray* rays, int count, RTCRay16& p, int* valid) {
   for (int k = 0; k < kRayPacket; ++k) {
     const Ray& r = rays[k < count ? k : 0];
     valid[k] = k < count ? -1 : 0;

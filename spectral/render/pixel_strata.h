@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <numeric>
 
+#include "../core/wavelengths.h"
+
 namespace spectral {
 
 // The pixel's strata: spp = nx·ny, nx the largest divisor of spp not above √spp.
@@ -62,5 +64,31 @@ inline float heroDraw(int s, int spp, int n, float xi, float shift) {
   if (u >= 1.0) u -= 1.0;
   return std::min(static_cast<float>(u), 0x1.fffffep-1f);  // < 1 after rounding to float
 }
+
+// The wavelengths of a pixel's S samples, for the ray tracer and the scan-line passes alike:
+// sample s draws u in [0, 1) (draw), and its N wavelengths follow from u (wavelengths).
+template <int N>
+class SampleWavelengths {
+ public:
+  SampleWavelengths(WavelengthSampling mode, int spp) : mode_(mode), spp_(spp), invSpp_(1.0f / static_cast<float>(spp)) {}
+  // Whether the draws are random (Visible, Uniform: xi and the shift are used) or Even.
+  bool hero() const { return mode_ != WavelengthSampling::Even; }
+  // Even: the midpoint of stratum s, (s + ½)/S (xi and shift unused); hero sampling: heroDraw.
+  float draw(int s, float xi, float shift) const {
+    if (!hero()) return std::min((static_cast<float>(s) + 0.5f) * invSpp_, 0x1.fffffep-1f);
+    return heroDraw(s, spp_, N, xi, shift);
+  }
+  // Even: the hero in block evenHeroBlock(s, N) of the even grid; otherwise the rotated draws of
+  // the sampling density (wavelengths.h).
+  SampledWavelengths<N> wavelengths(int s, float u) const {
+    if (!hero()) return SampledWavelengths<N>::sampleUniform((u + static_cast<float>(evenHeroBlock(s, N))) / static_cast<float>(N));
+    return SampledWavelengths<N>::make(mode_, u);
+  }
+
+ private:
+  WavelengthSampling mode_;
+  int spp_;
+  float invSpp_;
+};
 
 }  // namespace spectral

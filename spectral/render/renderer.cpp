@@ -205,7 +205,6 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
                                     int x1, int y1) const {
   const Integrator<N>& integrator = choice.integrator();
   RayCounters counters;
-  const float invSpp = 1.0f / static_cast<float>(opt_.spp);
   const PixelStrata strata(opt_.spp);
   const Sampler::SeedKey seedKey(opt_.seed);
   const bool single = filter_->singlePixel();
@@ -215,7 +214,8 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const ReducedIntegrator<N>* reduced = choice.reduced.get();
   const ReducedIntegrator<N>* surface = choice.surface.get();
   const bool bins = film.options().spectralBins > 0;
-  const bool hero = opt_.sampling != WavelengthSampling::Even;
+  const SampleWavelengths<N> sampleWavelengths(opt_.sampling, opt_.spp);
+  const bool hero = sampleWavelengths.hero();
   // Camera rays in packets of kRayPacket consecutive samples (a pixel's, or a row's at low spp),
   // whose closest hits Embree finds together (EmbreeScene::intersectPacket) and hands to the integrator
   // (LiFrom: not traced twice); when the integrator would trace the camera ray again anyway,
@@ -236,14 +236,9 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
   const bool lazy = packets && !reduced && !surface && integrator.missIsBlack();
   Film::Prepared<N> black;  // what a black sample adds: 0, to no spectral bin
   if (bins) black.lambda.fill(kLambdaMin), black.value.fill(0.0f);
-  // The sample's wavelengths from its draw u.
-  auto drawWavelengths = [&](Pending& p) {
-    // Built in place (the sample's slot is reused: trivially destructible values).
-    if (opt_.sampling == WavelengthSampling::Even)
-      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::sampleUniform((p.u + static_cast<float>(evenHeroBlock(p.s, N))) / static_cast<float>(N)));
-    else
-      new (&p.w) SampledWavelengths<N>(SampledWavelengths<N>::make(opt_.sampling, p.u));
-  };
+  // The sample's wavelengths from its draw u, built in place (the sample's slot is reused:
+  // trivially destructible values).
+  auto drawWavelengths = [&](Pending& p) { new (&p.w) SampledWavelengths<N>(sampleWavelengths.wavelengths(p.s, p.u)); };
   std::array<Pending, kRayPacket> batch;
   std::array<Ray, kRayPacket> rays;
   std::array<Hit, kRayPacket> hits;
@@ -339,9 +334,8 @@ RayCounters Renderer::renderRegionN(const IntegratorChoice<N>& choice, Film& fil
           p.offset[1] = (static_cast<float>(k / strata.nx) + j[1]) / static_cast<float>(strata.ny);
         }
         sampler.setDimension(kSamplerDimWavelength);
-        // Even: the midpoint of stratum s of the pixel's S (evenHeroBlock places it); hero
-        // sampling: all N·S wavelengths of the pixel stratified (heroDraw). u < 1 always.
-        p.u = hero ? heroDraw(s, opt_.spp, N, sampler.get1D(), shift) : std::min((static_cast<float>(s) + 0.5f) * invSpp, 0x1.fffffep-1f);
+        // Hero sampling: all N·S wavelengths of the pixel stratified (heroDraw); Even draws nothing.
+        p.u = sampleWavelengths.draw(s, hero ? sampler.get1D() : 0.5f, shift);
         sampler.setDimension(kSamplerDimIntegrator);
         if (!lazy) drawWavelengths(p);
         new (&rays[static_cast<size_t>(count)]) Ray(camera_->generateRay(static_cast<float>(x) + p.offset[0], static_cast<float>(y) + p.offset[1]));
